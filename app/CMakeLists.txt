@@ -17,6 +17,10 @@ add_library(spinelab_app STATIC
     spine_loading.h
 )
 add_library(spine::app ALIAS spinelab_app)
+# Tool groups list their sources in their own fragment: target_sources(spinelab_app PRIVATE ...).
+foreach(_part cases results radiographs)
+    include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
+endforeach()
 target_include_directories(spinelab_app PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(spinelab_app PROPERTIES AUTOMOC ON)
 target_link_libraries(spinelab_app PUBLIC spine::widgets spine::engine Qt6::Widgets)
@@ -50,6 +54,7 @@ add_library(spinelab_cli STATIC
     cli/solve_command.h
 )
 add_library(spine::cli ALIAS spinelab_cli)
+include(${CMAKE_CURRENT_LIST_DIR}/cli/project_commands.cmake OPTIONAL)
 target_include_directories(spinelab_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spinelab_cli PUBLIC spine::engine PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(spinelab_cli PRIVATE SPINELAB_VERSION="${PROJECT_VERSION}")

@@ -376,11 +376,13 @@ void MainWindow::createActions() {
 
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    m_fileMenu = file;
     file->addAction(m_newAction);
     file->addAction(m_openAction);
     file->addAction(m_saveAction);
     file->addAction(m_saveAsAction);
     file->addSeparator();
+    m_importSeparator = file->addSeparator();
     file->addAction(m_screenshotAction);
     file->addSeparator();
     file->addAction(m_quitAction);
@@ -403,6 +405,7 @@ void MainWindow::createMenus() {
     m_viewMenu->addAction(m_axesAction);
     m_viewMenu->addSeparator();
     QMenu* panels = m_viewMenu->addMenu(tr("&Panels"));
+    m_panelsMenu = panels;
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         panels->addAction(dock->toggleViewAction());
 

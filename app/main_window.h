@@ -60,6 +60,14 @@ public:
     /// Restores the saved window geometry, dock layout and view toggles (QSettings).
     void restoreSettings();
 
+    /// For tool groups that add their own docks and actions (app/*_tools.cpp): the File menu, the
+    /// action before which import actions go (insertAction(importInsertionPoint(), a)), the View
+    /// menu and its Panels submenu (add a dock's toggleViewAction() there).
+    QMenu* fileMenu() const { return m_fileMenu; }
+    QAction* importInsertionPoint() const { return m_importSeparator; }
+    QMenu* viewMenu() const { return m_viewMenu; }
+    QMenu* panelsMenu() const { return m_panelsMenu; }
+
     /// The help text shown by Help > SpineLab Help (translated, rich text).
     static QString helpText();
 
@@ -119,6 +127,9 @@ private:
     QAction* m_aboutQtAction = nullptr;
     QActionGroup* m_languageGroup = nullptr;
     QMenu* m_viewMenu = nullptr;
+    QMenu* m_fileMenu = nullptr;
+    QMenu* m_panelsMenu = nullptr;
+    QAction* m_importSeparator = nullptr;
 };
 
 } // namespace spine::app

@@ -24,6 +24,10 @@ add_library(spine_widgets STATIC
     vtk_view_widget.h
 )
 add_library(spine::widgets ALIAS spine_widgets)
+# Panel groups list their sources in their own fragment: target_sources(spine_widgets PRIVATE ...).
+foreach(_part cases results radiographs)
+    include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
+endforeach()
 target_include_directories(spine_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(spine_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(spine_widgets

@@ -4,6 +4,10 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 set(SPINELAB_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 set(SPINELAB_GUI_BASELINES ${CMAKE_CURRENT_SOURCE_DIR}/baselines)
+# Each tool group adds its own test executable in a fragment (same pattern as below).
+foreach(_part cases results radiographs)
+    include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
+endforeach()
 
 add_executable(spinelab_gui_tests
     image_compare.cpp

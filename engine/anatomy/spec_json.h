@@ -10,7 +10,25 @@
 //                           "convexity": "right", "apical_rotation_deg": 15,
 //                           "body_wedge_share": 0.3 } ],
 //     "levels": { "L4": { "dimensions": { "endplate_width_upper": 46.6, ... },   // mm and deg
-//                         "disc_height_below_mm": 11.3 } } }
+//                         "disc_height_below_mm": 11.3, "disc_share_below": 0.21,
+//                         "mass_kg": 1.9, "inertia_kg_m2": [0.002, 0.003, 0.002] },
+//                 "C2": { "dimensions": { ..., "dens_height": 17.8 } },
+//                 "Sacrum": { "dimensions": { "sacrum_length": 103.3, ... } }, "Pelvis": ... } }
+//
+// Exact round trip. specFromJson(specToJson(s), b) reproduces every double of s bit for bit. Values
+// kept in SI (height, masses, inertias, shares) are written as the shortest decimal that reads back
+// to the same double. A value shown in mm or degrees is read as v * 1e-3 (mm) or v * (pi / 180)
+// (degrees), exactly as older files were; the writer therefore searches, starting at x * 1e3 or
+// x * 180 / pi and walking outwards over neighbouring doubles (std::nextafter), for the display
+// value whose conversion gives exactly x, and writes that value's shortest decimal. When no double
+// converts to x exactly (the conversion can skip values), the nearest display value is written as
+// usual for the reader's eye and the exact SI value beside it under the same key with the suffix
+// "_si" (e.g. "pedicle_width": 11.1, "pedicle_width_si": 0.0111); a "_si" key, when present, wins.
+// Files without "_si" keys (all files of earlier versions) read as before.
+//
+// Levels: C1..L5 carry the 18 per-level dimensions; the Sacrum and Pelvis entries and C2's dens
+// carry the special dimensions of pelvis_sacrum.csv (mm). Masses and inertias default to the base
+// spec's when absent.
 #pragma once
 
 #include "engine/anatomy/spine_spec.h"

@@ -10,6 +10,7 @@ add_library(spine_geometry STATIC
     pelvis_shapes.cpp
     sacrum_pelvis_solid.cpp
     sdf_primitives.cpp
+    spine_mesh_cache.cpp
     spine_meshes.cpp
     tri_mesh.cpp
     vertebra_solid.cpp

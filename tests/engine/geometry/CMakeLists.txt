@@ -2,6 +2,7 @@ add_executable(test_geometry
     test_implicit_solid.cpp
     test_marching_tetrahedra.cpp
     test_mesh_check.cpp
+    test_spine_mesh_cache.cpp
     test_spine_meshes.cpp
 )
 target_link_libraries(test_geometry PRIVATE spine::geometry GTest::gtest_main)

@@ -3,6 +3,7 @@ add_library(spine_fe STATIC
     beam_element.cpp
     block_ldlt.cpp
     case_runner.cpp
+    case_validation.cpp
     fe_assembler.cpp
     fe_configuration.cpp
     fe_explicit_integrator.cpp

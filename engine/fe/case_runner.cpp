@@ -4,11 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace spine::engine {
 namespace {
@@ -45,17 +47,7 @@ const char* analysisName(CaseAnalysis a) {
 }
 
 const char* statusName(FeStatus s) {
-    switch (s) {
-    case FeStatus::Converged:
-        return "converged";
-    case FeStatus::NotConverged:
-        return "not converged";
-    case FeStatus::Diverged:
-        return "diverged";
-    case FeStatus::SingularTangent:
-        return "singular tangent";
-    }
-    return "";
+    return feStatusName(s);
 }
 
 bool writeFile(const std::filesystem::path& p, const std::string& text, std::ostream& err) {
@@ -88,6 +80,22 @@ Json endJson(const FeModel& model, const FeEnd& e) {
 
 } // namespace
 
+const char* feStatusName(FeStatus s) {
+    switch (s) {
+    case FeStatus::Converged:
+        return "converged";
+    case FeStatus::NotConverged:
+        return "not converged";
+    case FeStatus::Diverged:
+        return "diverged";
+    case FeStatus::SingularTangent:
+        return "singular tangent";
+    case FeStatus::Cancelled:
+        return "cancelled";
+    }
+    return "";
+}
+
 CaseOutputPaths caseOutputPaths(const SpineCase& c, const std::filesystem::path& output) {
     std::filesystem::path dir = output;
     std::string base = c.outputBasename.empty() ? std::string("case") : c.outputBasename;
@@ -98,6 +106,9 @@ CaseOutputPaths caseOutputPaths(const SpineCase& c, const std::filesystem::path&
     CaseOutputPaths p;
     p.csv = dir / (base + ".csv");
     p.json = dir / (base + ".json");
+    p.discs = dir / (base + "_discs.csv");
+    p.reactions = dir / (base + "_reactions.csv");
+    p.sweep = dir / (base + "_sweep.csv");
     return p;
 }
 
@@ -324,6 +335,124 @@ std::string resultsToCsv(const CaseOutcome& o) {
     return s.str();
 }
 
+std::string discsToCsv(const CaseOutcome& o) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "step,time_s,load_scale,disc,axial_N,shear_anterior_N,shear_lateral_N,torsion_Nm,"
+         "lateral_moment_Nm,flexion_moment_Nm\n";
+    for (const CaseFrame& f : o.frames) {
+        for (const DiscResult& d : f.results.discs) {
+            s << f.step << ',' << f.time << ',' << f.loadScale << ',' << d.name << ','
+              << d.axialForce << ',' << d.shearAnterior << ',' << d.shearLateral << ',' << d.torsion
+              << ',' << d.lateralMoment << ',' << d.flexionMoment << '\n';
+        }
+    }
+    return s.str();
+}
+
+std::string reactionsToCsv(const CaseOutcome& o) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "step,time_s,load_scale,node,fx_N,fy_N,fz_N,mx_Nm,my_Nm,mz_Nm\n";
+    for (const CaseFrame& f : o.frames) {
+        for (const ReactionResult& r : f.results.reactions) {
+            s << f.step << ',' << f.time << ',' << f.loadScale << ',' << r.node << ','
+              << r.force.x() << ',' << r.force.y() << ',' << r.force.z() << ',' << r.moment.x()
+              << ',' << r.moment.y() << ',' << r.moment.z() << '\n';
+        }
+    }
+    return s.str();
+}
+
+CaseSweep caseSweep(const SpineCase& c, const CaseOutcome& o,
+                    const std::vector<std::string>& levels) {
+    CaseSweep w;
+    w.levels = levels;
+    if (w.levels.empty() && !o.frames.empty()) {
+        for (const VertebraResult& v : o.frames.front().results.vertebrae) {
+            w.levels.push_back(v.name);
+        }
+    }
+    const double magnitude = caseForceResultant(c).norm();
+    for (const CaseFrame& f : o.frames) {
+        std::vector<Vector3d> t;
+        for (const std::string& name : w.levels) {
+            const auto it = std::find_if(f.results.vertebrae.begin(), f.results.vertebrae.end(),
+                                         [&](const VertebraResult& v) { return v.name == name; });
+            if (it == f.results.vertebrae.end()) {
+                throw std::invalid_argument("sweep: level \"" + name + "\" is not in the results");
+            }
+            t.push_back(it->translation);
+        }
+        w.step.push_back(f.step);
+        w.time.push_back(f.time);
+        w.loadScale.push_back(f.loadScale);
+        w.force.push_back(f.loadScale * magnitude);
+        w.translation.push_back(std::move(t));
+    }
+    return w;
+}
+
+std::string sweepToCsv(const SpineCase& c, const CaseOutcome& o,
+                       const std::vector<std::string>& levels) {
+    const CaseSweep w = caseSweep(c, o, levels);
+    std::ostringstream s;
+    s.precision(17);
+    s << "step,time_s,load_scale,force_N";
+    for (const std::string& l : w.levels) {
+        s << ',' << l << "_ux_mm," << l << "_uy_mm," << l << "_uz_mm";
+    }
+    s << '\n';
+    for (std::size_t f = 0; f < w.step.size(); ++f) {
+        s << w.step[f] << ',' << w.time[f] << ',' << w.loadScale[f] << ',' << w.force[f];
+        for (const Vector3d& t : w.translation[f]) {
+            s << ',' << kToMm * t.x() << ',' << kToMm * t.y() << ',' << kToMm * t.z();
+        }
+        s << '\n';
+    }
+    return s.str();
+}
+
+bool writeCaseResults(const SpineCase& c, const CaseOutcome& o, const CaseOutputPaths& p,
+                      std::ostream& err) {
+    return writeFile(p.csv, resultsToCsv(o), err) && writeFile(p.json, resultsToJson(c, o), err) &&
+           writeFile(p.discs, discsToCsv(o), err) &&
+           writeFile(p.reactions, reactionsToCsv(o), err) &&
+           writeFile(p.sweep, sweepToCsv(c, o), err);
+}
+
+void printCaseSummary(const SpineCase& c, const CaseOutcome& o, std::ostream& out) {
+    out << "Case " << (c.name.empty() ? c.origin : c.name) << ": " << analysisName(c.analysis)
+        << ", " << o.spine.spec.nodes.size() << " nodes, "
+        << o.spine.spec.beams.size() + o.spine.spec.trusses.size() << " elements; "
+        << statusName(o.report.status) << " (" << o.report.iterations << " Newton iterations)\n";
+    if (o.frames.empty()) {
+        return;
+    }
+    const CaseFrame& f = o.frames.back();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "Final frame: step %d, t = %.4g s, load scale %.4g\n", f.step,
+                  f.time, f.loadScale);
+    out << buf;
+    std::snprintf(buf, sizeof buf, "%-8s %9s %9s %9s %9s %9s %9s\n", "level", "ux(mm)", "uy(mm)",
+                  "uz(mm)", "rx(deg)", "ry(deg)", "rz(deg)");
+    out << buf;
+    for (const VertebraResult& v : f.results.vertebrae) {
+        const Vector3d t = kToMm * v.translation;
+        const Vector3d r = kToDeg * v.rotation;
+        std::snprintf(buf, sizeof buf, "%-8s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", v.name.c_str(),
+                      t.x(), t.y(), t.z(), r.x(), r.y(), r.z());
+        out << buf;
+    }
+    for (const ReactionResult& r : f.results.reactions) {
+        std::snprintf(buf, sizeof buf,
+                      "Reaction at %s: F = (%.3f, %.3f, %.3f) N, M = (%.4f, %.4f, %.4f) N m\n",
+                      r.node.c_str(), r.force.x(), r.force.y(), r.force.z(), r.moment.x(),
+                      r.moment.y(), r.moment.z());
+        out << buf;
+    }
+}
+
 int runSolveCommand(const std::filesystem::path& casePath, std::ostream& out, std::ostream& err,
                     const std::filesystem::path& output) {
     SpineCase c;
@@ -339,38 +468,12 @@ int runSolveCommand(const std::filesystem::path& casePath, std::ostream& out, st
         return kCaseExitFailure;
     }
     const CaseOutputPaths paths = caseOutputPaths(c, output);
-    const bool written = writeFile(paths.csv, resultsToCsv(o), err) &&
-                         writeFile(paths.json, resultsToJson(c, o), err);
-    out << "Case " << (c.name.empty() ? casePath.filename().string() : c.name) << ": "
-        << analysisName(c.analysis) << ", " << o.spine.spec.nodes.size() << " nodes, "
-        << o.spine.spec.beams.size() + o.spine.spec.trusses.size() << " elements; "
-        << statusName(o.report.status) << " (" << o.report.iterations << " Newton iterations)\n";
-    if (!o.frames.empty()) {
-        const CaseFrame& f = o.frames.back();
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "Final frame: step %d, t = %.4g s, load scale %.4g\n",
-                      f.step, f.time, f.loadScale);
-        out << buf;
-        std::snprintf(buf, sizeof buf, "%-8s %9s %9s %9s %9s %9s %9s\n", "level", "ux(mm)",
-                      "uy(mm)", "uz(mm)", "rx(deg)", "ry(deg)", "rz(deg)");
-        out << buf;
-        for (const VertebraResult& v : f.results.vertebrae) {
-            const Vector3d t = kToMm * v.translation;
-            const Vector3d r = kToDeg * v.rotation;
-            std::snprintf(buf, sizeof buf, "%-8s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n",
-                          v.name.c_str(), t.x(), t.y(), t.z(), r.x(), r.y(), r.z());
-            out << buf;
-        }
-        for (const ReactionResult& r : f.results.reactions) {
-            std::snprintf(buf, sizeof buf,
-                          "Reaction at %s: F = (%.3f, %.3f, %.3f) N, M = (%.4f, %.4f, %.4f) N m\n",
-                          r.node.c_str(), r.force.x(), r.force.y(), r.force.z(), r.moment.x(),
-                          r.moment.y(), r.moment.z());
-            out << buf;
-        }
-    }
+    const bool written = writeCaseResults(c, o, paths, err);
+    printCaseSummary(c, o, out);
     if (written) {
-        out << "Wrote " << paths.csv.string() << " and " << paths.json.string() << '\n';
+        out << "Wrote " << paths.csv.string() << " and " << paths.json.string() << " (and "
+            << paths.discs.filename().string() << ", " << paths.reactions.filename().string()
+            << ", " << paths.sweep.filename().string() << ")\n";
     }
     if (!o.report.ok()) {
         err << casePath.string() << ": solve failed: " << o.report.message << '\n';

@@ -10,6 +10,7 @@ enum class FeStatus {
     NotConverged,    ///< iteration limit reached (state rolled back)
     Diverged,        ///< residual grew without bound or became NaN (state rolled back)
     SingularTangent, ///< factorisation failed (state rolled back)
+    Cancelled,       ///< stopped on request between steps (solveSpineCase with a SolveControl)
 };
 
 struct FeSolveReport {

@@ -11,10 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace spine::engine {
@@ -31,10 +34,52 @@ const char* const kDofValueKeys[6] = {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg"
 
 class Reader {
 public:
-    explicit Reader(std::string origin) : m_origin(std::move(origin)) {}
+    explicit Reader(std::string origin, std::string prefix = {}, bool lenient = false)
+        : m_origin(std::move(origin)), m_prefix(std::move(prefix)), m_lenient(lenient) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw CaseFileError(m_origin + ": " + field + ": " + what);
+        throw CaseFileError(m_origin + ": " + m_prefix + field + ": " + what);
+    }
+    /// A project case object: semantic checks left to validateCase.
+    bool lenient() const { return m_lenient; }
+    const std::string& prefix() const { return m_prefix; }
+
+    /// A value shown in a unit (`factor` converts it to SI), with the exact SI value under
+    /// key + "_si" when present (it must agree with the shown value).
+    double unitNumber(const Json& parent, const std::string& key, double factor,
+                      const std::string& fieldBase) const {
+        const std::string f = join(fieldBase, key);
+        const double shown = number(parent[key], f);
+        const std::string siKey = key + "_si";
+        if (!parent.contains(siKey)) {
+            return shown * factor;
+        }
+        const double si = number(parent[siKey], join(fieldBase, siKey));
+        checkAgree(si, shown * factor, join(fieldBase, siKey), key);
+        return si;
+    }
+    Vector3d unitVector3(const Json& parent, const std::string& key, double factor,
+                         const std::string& fieldBase) const {
+        const std::string f = join(fieldBase, key);
+        const Vector3d shown = vector3(parent[key], f) * factor;
+        const std::string siKey = key + "_si";
+        if (!parent.contains(siKey)) {
+            return shown;
+        }
+        const Vector3d si = vector3(parent[siKey], join(fieldBase, siKey));
+        for (int k = 0; k < 3; ++k) {
+            checkAgree(si(k), shown(k), join(fieldBase, siKey) + "[" + std::to_string(k) + "]",
+                       key);
+        }
+        return si;
+    }
+    void checkAgree(double si, double converted, const std::string& field,
+                    const std::string& key) const {
+        if (std::abs(si - converted) > 1e-12 * std::max(std::abs(si), std::abs(converted))) {
+            fail(field, "disagrees with \"" + key +
+                            "\" (the exact SI value written beside it; edit both or remove "
+                            "this key)");
+        }
     }
 
     void allowKeys(const Json& j, const std::string& field,
@@ -109,6 +154,8 @@ public:
 
 private:
     std::string m_origin;
+    std::string m_prefix;
+    bool m_lenient = false;
 };
 
 std::string item(const std::string& field, std::size_t i) {
@@ -179,8 +226,17 @@ void parseAnalysis(const Reader& r, const Json& j, SpineCase& c) {
         c.analysis = CaseAnalysis::Static;
         for (const char* k : {"integrator", "dt_s", "duration_s", "ramp_s", "hht_alpha",
                               "rayleigh_alpha_per_s", "rayleigh_beta_s", "output_frames"}) {
-            if (j.contains(k)) {
+            if (j.contains(k) && !r.lenient()) {
                 r.fail(std::string("analysis.") + k, "only for \"type\": \"dynamic\"");
+            }
+        }
+        if (r.lenient() && j.contains("integrator")) {
+            // A project keeps the dynamic settings of a static case (switching back loses
+            // nothing); the integrator decides which dt default applies.
+            const std::string integ = r.string(j["integrator"], "analysis.integrator");
+            if (integ != "implicit" && integ != "explicit") {
+                r.fail("analysis.integrator",
+                       "expected \"implicit\" or \"explicit\", got \"" + integ + "\"");
             }
         }
     } else if (type == "dynamic") {
@@ -196,7 +252,7 @@ void parseAnalysis(const Reader& r, const Json& j, SpineCase& c) {
             r.fail("analysis.integrator",
                    "expected \"implicit\" or \"explicit\", got \"" + integ + "\"");
         }
-        if (j.contains("load_steps")) {
+        if (j.contains("load_steps") && !r.lenient()) {
             r.fail("analysis.load_steps", "only for \"type\": \"static\" (use ramp_s)");
         }
     } else {
@@ -212,7 +268,14 @@ void parseAnalysis(const Reader& r, const Json& j, SpineCase& c) {
         c.tolerance = r.positive(j["tolerance"], "analysis.tolerance");
     }
     if (j.contains("dt_s")) {
-        c.dt = r.positive(j["dt_s"], "analysis.dt_s");
+        if (r.lenient()) {
+            c.dt = r.number(j["dt_s"], "analysis.dt_s"); // 0: explicit stable-step default
+            if (c.dt < 0) {
+                r.fail("analysis.dt_s", "must be >= 0");
+            }
+        } else {
+            c.dt = r.positive(j["dt_s"], "analysis.dt_s");
+        }
     }
     if (j.contains("duration_s")) {
         c.duration = r.positive(j["duration_s"], "analysis.duration_s");
@@ -228,7 +291,7 @@ void parseAnalysis(const Reader& r, const Json& j, SpineCase& c) {
         if (c.hhtAlpha < -1.0 / 3.0 || c.hhtAlpha > 0) {
             r.fail("analysis.hht_alpha", "must be in [-1/3, 0]");
         }
-        if (c.analysis == CaseAnalysis::Explicit) {
+        if (c.analysis == CaseAnalysis::Explicit && !r.lenient()) {
             r.fail("analysis.hht_alpha", "only for the implicit integrator");
         }
     }
@@ -247,7 +310,7 @@ void parseAnalysis(const Reader& r, const Json& j, SpineCase& c) {
     if (j.contains("output_frames")) {
         c.outputFrames = r.integer(j["output_frames"], "analysis.output_frames", 1, 100000);
     }
-    if (c.analysis != CaseAnalysis::Static && c.dt > c.duration) {
+    if (c.analysis != CaseAnalysis::Static && c.dt > c.duration && !r.lenient()) {
         r.fail("analysis.dt_s", "larger than analysis.duration_s");
     }
 }
@@ -296,7 +359,7 @@ void parseConstraints(const Reader& r, const Json& j, SpineCase& c) {
         const Json& fx = b["fixed"];
         if (fx.is_string() && fx.get<std::string>() == "all") {
             k.fixed.fill(true);
-        } else if (fx.is_array() && !fx.empty()) {
+        } else if (fx.is_array() && (!fx.empty() || r.lenient())) {
             for (std::size_t q = 0; q < fx.size(); ++q) {
                 const std::string fq = item(f + ".fixed", q);
                 const std::string name = r.string(fx[q], fq);
@@ -312,7 +375,16 @@ void parseConstraints(const Reader& r, const Json& j, SpineCase& c) {
         }
         if (b.contains("values")) {
             const Json& v = b["values"];
-            r.allowKeys(v, f + ".values", {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"});
+            r.allowKeys(v, f + ".values",
+                        {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg", "x_mm_si", "y_mm_si",
+                         "z_mm_si", "rx_deg_si", "ry_deg_si", "rz_deg_si"});
+            for (int q = 0; q < 6; ++q) {
+                const std::string si = std::string(kDofValueKeys[q]) + "_si";
+                if (v.contains(si) && !v.contains(kDofValueKeys[q])) {
+                    r.fail(f + ".values." + si,
+                           std::string("given without \"") + kDofValueKeys[q] + "\"");
+                }
+            }
             for (int q = 0; q < 6; ++q) {
                 if (!v.contains(kDofValueKeys[q])) {
                     continue;
@@ -322,10 +394,10 @@ void parseConstraints(const Reader& r, const Json& j, SpineCase& c) {
                     r.fail(fq, std::string("the DOF \"") + kDofKeys[q] + "\" is not in \"fixed\"");
                 }
                 k.value[static_cast<std::size_t>(q)] =
-                    r.number(v[kDofValueKeys[q]], fq) * (q < 3 ? kMm : kDeg);
+                    r.unitNumber(v, kDofValueKeys[q], q < 3 ? kMm : kDeg, f + ".values");
             }
             const bool rotValue = k.value[3] != 0 || k.value[4] != 0 || k.value[5] != 0;
-            if (rotValue && !(k.fixed[3] && k.fixed[4] && k.fixed[5])) {
+            if (rotValue && !(k.fixed[3] && k.fixed[4] && k.fixed[5]) && !r.lenient()) {
                 r.fail(f + ".values",
                        "a prescribed rotation needs all three rotations rx, ry, rz fixed");
             }
@@ -366,7 +438,9 @@ void parseLoads(const Reader& r, const Json& j, SpineCase& c) {
         CaseLoad d;
         d.field = f;
         if (type == "force") {
-            r.allowKeys(l, f, {"type", "level", "point", "offset_mm", "force_N", "follower"});
+            r.allowKeys(
+                l, f,
+                {"type", "level", "point", "offset_mm", "offset_mm_si", "force_N", "follower"});
             d.kind = CaseLoad::Kind::Force;
             if (!l.contains("force_N")) {
                 r.fail(f + ".force_N", "missing");
@@ -376,7 +450,9 @@ void parseLoads(const Reader& r, const Json& j, SpineCase& c) {
                 d.point = parsePoint(r, l["point"], f + ".point");
             }
             if (l.contains("offset_mm")) {
-                d.offset = kMm * r.vector3(l["offset_mm"], f + ".offset_mm");
+                d.offset = r.unitVector3(l, "offset_mm", kMm, f);
+            } else if (l.contains("offset_mm_si")) {
+                r.fail(f + ".offset_mm_si", "given without \"offset_mm\"");
             }
         } else if (type == "moment") {
             r.allowKeys(l, f, {"type", "level", "moment_Nm", "follower"});
@@ -395,7 +471,14 @@ void parseLoads(const Reader& r, const Json& j, SpineCase& c) {
             }
             d.from = r.string(l["from"], f + ".from");
             d.to = r.string(l["to"], f + ".to");
-            d.magnitude = r.positive(l["force_N"], f + ".force_N");
+            if (r.lenient()) {
+                d.magnitude = r.number(l["force_N"], f + ".force_N");
+                if (d.magnitude < 0) {
+                    r.fail(f + ".force_N", "must be >= 0 (the compression)");
+                }
+            } else {
+                d.magnitude = r.positive(l["force_N"], f + ".force_N");
+            }
             c.loads.push_back(d);
             continue;
         } else if (type == "gravity") {
@@ -426,6 +509,37 @@ void parseLoads(const Reader& r, const Json& j, SpineCase& c) {
 
 } // namespace
 
+namespace {
+
+/// The keys shared by case files and project case objects.
+void parseCaseBody(const Reader& r, const Json& j, SpineCase& c) {
+    if (j.contains("name")) {
+        c.name = r.string(j["name"], "name");
+    }
+    if (j.contains("description")) {
+        c.description = r.string(j["description"], "description");
+    }
+    parseModel(r, j.contains("model") ? j["model"] : Json(), c);
+    parseAnalysis(r, j.contains("analysis") ? j["analysis"] : Json(), c);
+    if (!j.contains("boundary_conditions")) {
+        r.fail("boundary_conditions", "missing (e.g. [{\"preset\": \"pelvis_fixed\"}])");
+    }
+    parseConstraints(r, j["boundary_conditions"], c);
+    parseLoads(r, j.contains("loads") ? j["loads"] : Json(), c);
+    if (j.contains("output")) {
+        r.allowKeys(j["output"], "output", {"basename"});
+        if (j["output"].contains("basename")) {
+            c.outputBasename = r.string(j["output"]["basename"], "output.basename");
+            if (c.outputBasename.empty() ||
+                c.outputBasename.find_first_of("/\\") != std::string::npos) {
+                r.fail("output.basename", "must be a non-empty file name without directories");
+            }
+        }
+    }
+}
+
+} // namespace
+
 SpineCase parseSpineCase(const std::string& text, const std::string& origin,
                          const std::filesystem::path& baseDir) {
     const Reader r(origin);
@@ -451,30 +565,34 @@ SpineCase parseSpineCase(const std::string& text, const std::string& origin,
     }
     SpineCase c;
     c.origin = origin;
-    if (j.contains("name")) {
-        c.name = r.string(j["name"], "name");
-    }
-    if (j.contains("description")) {
-        c.description = r.string(j["description"], "description");
-    }
     parseSpine(r, j.contains("spine") ? j["spine"] : Json(), baseDir, c);
-    parseModel(r, j.contains("model") ? j["model"] : Json(), c);
-    parseAnalysis(r, j.contains("analysis") ? j["analysis"] : Json(), c);
-    if (!j.contains("boundary_conditions")) {
-        r.fail("boundary_conditions", "missing (e.g. [{\"preset\": \"pelvis_fixed\"}])");
+    parseCaseBody(r, j, c);
+    return c;
+}
+
+SpineCase parseProjectCase(const std::string& objectText, const std::string& origin,
+                           const std::string& fieldPrefix, const SpineSpec& spine) {
+    std::string prefix = fieldPrefix;
+    if (!prefix.empty() && prefix.back() != '.') {
+        prefix += '.';
     }
-    parseConstraints(r, j["boundary_conditions"], c);
-    parseLoads(r, j.contains("loads") ? j["loads"] : Json(), c);
-    if (j.contains("output")) {
-        r.allowKeys(j["output"], "output", {"basename"});
-        if (j["output"].contains("basename")) {
-            c.outputBasename = r.string(j["output"]["basename"], "output.basename");
-            if (c.outputBasename.empty() ||
-                c.outputBasename.find_first_of("/\\") != std::string::npos) {
-                r.fail("output.basename", "must be a non-empty file name without directories");
-            }
-        }
+    const Reader r(origin, prefix, true);
+    Json j;
+    try {
+        j = Json::parse(objectText);
+    } catch (const Json::parse_error& e) {
+        throw CaseFileError(origin + ": " + fieldPrefix + ": not valid JSON: " + e.what());
     }
+    if (!j.is_object()) {
+        throw CaseFileError(origin + ": " + fieldPrefix + ": expected an object (a load case)");
+    }
+    r.allowKeys(
+        j, "",
+        {"name", "description", "model", "analysis", "boundary_conditions", "loads", "output"});
+    SpineCase c;
+    c.origin = origin;
+    c.spine = spine;
+    parseCaseBody(r, j, c);
     return c;
 }
 
@@ -595,7 +713,22 @@ CaseFrame frameOf(const SpineFeModel& spine, const FeModel& model, const FeState
 } // namespace
 
 CaseOutcome solveSpineCase(const SpineCase& c) {
+    return solveSpineCase(c, SolveControl{});
+}
+
+CaseOutcome solveSpineCase(const SpineCase& c, const SolveControl& control) {
     CaseOutcome out;
+    const int plannedTotal =
+        c.analysis == CaseAnalysis::Static ? c.loadSteps : 0; // dynamic: known once dt is
+    auto report = [&](int done, int total, const std::string& stage) {
+        if (control.progress) {
+            control.progress(done, total, stage);
+        }
+    };
+    auto cancelled = [&]() {
+        return control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed);
+    };
+    report(0, plannedTotal, "building the model");
     out.spine = buildCaseModel(c);
     std::shared_ptr<const FeModel> model;
     try {
@@ -608,12 +741,22 @@ CaseOutcome solveSpineCase(const SpineCase& c) {
     FeState st = FeState::initial(*model, 0.0);
     out.frames.push_back(frameOf(out.spine, *model, st, ws, 0));
     FeSolveReport& total = out.report;
+    auto stop = [&](long done, long of) {
+        total.status = FeStatus::Cancelled;
+        total.message =
+            "cancelled after step " + std::to_string(done) + " of " + std::to_string(of);
+    };
     if (c.analysis == CaseAnalysis::Static) {
         FeStaticOptions o;
         o.increments = 1;
         o.maxIterations = c.maxIterations;
         o.tolerance = c.tolerance;
+        report(0, c.loadSteps, "solving");
         for (int k = 1; k <= c.loadSteps; ++k) {
+            if (cancelled()) {
+                stop(k - 1, c.loadSteps);
+                return out;
+            }
             const FeSolveReport r =
                 FeStaticSolver::solve(*model, st, ws, static_cast<double>(k) / c.loadSteps, o);
             total.iterations += r.iterations;
@@ -625,6 +768,8 @@ CaseOutcome solveSpineCase(const SpineCase& c) {
                 return out;
             }
             out.frames.push_back(frameOf(out.spine, *model, st, ws, k));
+            report(k, c.loadSteps,
+                   "load step " + std::to_string(k) + " of " + std::to_string(c.loadSteps));
         }
         return out;
     }
@@ -659,7 +804,14 @@ CaseOutcome solveSpineCase(const SpineCase& c) {
     } else {
         explicitStep.initialize(st, ws);
     }
+    const int totalSteps = static_cast<int>(std::min<long>(steps, std::numeric_limits<int>::max()));
+    const long reportEvery = std::max(1L, steps / 200);
+    report(0, totalSteps, "solving");
     for (long s = 1; s <= steps; ++s) {
+        if (cancelled()) {
+            stop(s - 1, steps);
+            return out;
+        }
         st.loadScale = scaleAt(static_cast<double>(s) * dt);
         const FeSolveReport r = c.analysis == CaseAnalysis::Implicit ? implicitStep.step(st, ws)
                                                                      : explicitStep.step(st, ws);
@@ -676,8 +828,274 @@ CaseOutcome solveSpineCase(const SpineCase& c) {
         if (s % every == 0 || s == steps) {
             out.frames.push_back(frameOf(out.spine, *model, st, ws, static_cast<int>(s)));
         }
+        if (s % reportEvery == 0 || s == steps) {
+            report(static_cast<int>(s), totalSteps,
+                   "time step " + std::to_string(s) + " of " + std::to_string(steps));
+        }
     }
     return out;
+}
+
+const char* caseDofName(int dof) {
+    return dof >= 0 && dof < 6 ? kDofKeys[dof] : "";
+}
+
+namespace {
+
+using OJson = nlohmann::ordered_json;
+
+std::size_t shortestLength(double y) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, y);
+    return static_cast<std::size_t>(r.ptr - buf);
+}
+
+/// The shown value v (in the unit that `factor` converts to SI) with v * factor == x exactly,
+/// the one with the shortest decimal; nullopt if no double converts to x.
+std::optional<double> exactShown(double x, double factor) {
+    if (x == 0 || !std::isfinite(x)) {
+        return x;
+    }
+    const double y0 = x / factor;
+    std::optional<double> best;
+    std::size_t bestLength = 0;
+    for (int dir : {+1, -1}) {
+        double y = y0;
+        for (int k = 0; k < 16; ++k) {
+            if (y * factor == x) {
+                const std::size_t len = shortestLength(y);
+                if (!best || len < bestLength) {
+                    best = y;
+                    bestLength = len;
+                }
+            }
+            y = std::nextafter(y, dir > 0 ? std::numeric_limits<double>::infinity()
+                                          : -std::numeric_limits<double>::infinity());
+        }
+    }
+    return best;
+}
+
+/// Writes obj[key] = x shown in the unit (and obj[key + "_si"] = x if no shown value is exact).
+void putShown(OJson& obj, const std::string& key, double x, double factor) {
+    const std::optional<double> y = exactShown(x, factor);
+    obj[key] = y ? *y : x / factor;
+    if (!y) {
+        obj[key + "_si"] = x;
+    }
+}
+
+void putShown(OJson& obj, const std::string& key, const Vector3d& x, double factor) {
+    OJson shown = OJson::array();
+    bool exact = true;
+    for (int k = 0; k < 3; ++k) {
+        const std::optional<double> y = exactShown(x(k), factor);
+        exact = exact && y.has_value();
+        shown.push_back(y ? *y : x(k) / factor);
+    }
+    obj[key] = shown;
+    if (!exact) {
+        obj[key + "_si"] = OJson::array({x.x(), x.y(), x.z()});
+    }
+}
+
+OJson vec3(const Vector3d& v) {
+    return OJson::array({v.x(), v.y(), v.z()});
+}
+
+} // namespace
+
+std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
+    const bool file = form == CaseJsonForm::File;
+    OJson j;
+    if (file) {
+        j["format"] = "spinelab-case";
+        j["version"] = kCaseJsonVersion;
+    }
+    j["name"] = c.name;
+    j["description"] = c.description;
+    if (file) {
+        j["spine"] = {{"overrides", OJson::parse(specToJson(c.spine))}};
+    }
+    j["model"] = {{"top_level", c.model.topLevel},
+                  {"elements_per_disc", c.model.elementsPerDisc},
+                  {"ligaments", c.model.ligaments}};
+    OJson a;
+    const bool dynamic = c.analysis != CaseAnalysis::Static;
+    a["type"] = dynamic ? "dynamic" : "static";
+    if (dynamic) {
+        a["integrator"] = c.analysis == CaseAnalysis::Explicit ? "explicit" : "implicit";
+    }
+    if (!file || !dynamic) {
+        a["load_steps"] = c.loadSteps;
+    }
+    a["max_iterations"] = c.maxIterations;
+    a["tolerance"] = c.tolerance;
+    if (!file || dynamic) {
+        if (!file || c.analysis != CaseAnalysis::Explicit || c.dt > 0) {
+            a["dt_s"] = c.dt;
+        }
+        a["duration_s"] = c.duration;
+        a["ramp_s"] = c.rampTime;
+        if (!file || c.analysis == CaseAnalysis::Implicit) {
+            a["hht_alpha"] = c.hhtAlpha;
+        }
+        a["rayleigh_alpha_per_s"] = c.rayleighAlpha;
+        a["rayleigh_beta_s"] = c.rayleighBeta;
+        a["output_frames"] = c.outputFrames;
+    }
+    j["analysis"] = a;
+    OJson bcs = OJson::array();
+    for (const CaseConstraint& k : c.constraints) {
+        OJson b;
+        b["level"] = k.level;
+        if (std::all_of(k.fixed.begin(), k.fixed.end(), [](bool f) { return f; })) {
+            b["fixed"] = "all";
+        } else {
+            OJson names = OJson::array();
+            for (int q = 0; q < 6; ++q) {
+                if (k.fixed[static_cast<std::size_t>(q)]) {
+                    names.push_back(kDofKeys[q]);
+                }
+            }
+            b["fixed"] = names;
+        }
+        OJson values = OJson::object();
+        for (int q = 0; q < 6; ++q) {
+            const auto i = static_cast<std::size_t>(q);
+            if (k.fixed[i] && k.value[i] != 0) {
+                putShown(values, kDofValueKeys[q], k.value[i], q < 3 ? kMm : kDeg);
+            }
+        }
+        if (!values.empty()) {
+            b["values"] = values;
+        }
+        bcs.push_back(b);
+    }
+    j["boundary_conditions"] = bcs;
+    OJson loads = OJson::array();
+    for (const CaseLoad& l : c.loads) {
+        OJson o;
+        switch (l.kind) {
+        case CaseLoad::Kind::Force:
+            o["type"] = "force";
+            o["level"] = l.level;
+            o["point"] = l.point == 0 ? std::string("centre") : std::string(1, l.point);
+            if (l.offset != Vector3d::Zero()) {
+                putShown(o, "offset_mm", l.offset, kMm);
+            }
+            o["force_N"] = vec3(l.vector);
+            o["follower"] = l.follower;
+            break;
+        case CaseLoad::Kind::Moment:
+            o["type"] = "moment";
+            o["level"] = l.level;
+            o["moment_Nm"] = vec3(l.vector);
+            o["follower"] = l.follower;
+            break;
+        case CaseLoad::Kind::FollowerLoad:
+            o["type"] = "follower_load";
+            o["from"] = l.from;
+            o["to"] = l.to;
+            o["force_N"] = l.magnitude;
+            break;
+        }
+        loads.push_back(o);
+    }
+    if (c.gravity != Vector3d::Zero()) {
+        loads.push_back({{"type", "gravity"}, {"acceleration_m_s2", vec3(c.gravity)}});
+    }
+    j["loads"] = loads;
+    if (!c.outputBasename.empty()) {
+        j["output"] = {{"basename", c.outputBasename}};
+    }
+    return j.dump(2);
+}
+
+std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
+                                         bool compareSpine) {
+    std::vector<std::string> d;
+    auto check = [&](bool same, const std::string& field) {
+        if (!same) {
+            d.push_back(field);
+        }
+    };
+    check(a.name == b.name, "name");
+    check(a.description == b.description, "description");
+    if (compareSpine) {
+        check(specToJson(a.spine) == specToJson(b.spine), "spine");
+    }
+    check(a.model.topLevel == b.model.topLevel, "model.top_level");
+    check(a.model.elementsPerDisc == b.model.elementsPerDisc, "model.elements_per_disc");
+    check(a.model.ligaments == b.model.ligaments, "model.ligaments");
+    check(a.analysis == b.analysis, "analysis.type");
+    check(a.loadSteps == b.loadSteps, "analysis.load_steps");
+    check(a.maxIterations == b.maxIterations, "analysis.max_iterations");
+    check(a.tolerance == b.tolerance, "analysis.tolerance");
+    check(a.dt == b.dt, "analysis.dt_s");
+    check(a.duration == b.duration, "analysis.duration_s");
+    check(a.rampTime == b.rampTime, "analysis.ramp_s");
+    check(a.hhtAlpha == b.hhtAlpha, "analysis.hht_alpha");
+    check(a.rayleighAlpha == b.rayleighAlpha, "analysis.rayleigh_alpha_per_s");
+    check(a.rayleighBeta == b.rayleighBeta, "analysis.rayleigh_beta_s");
+    check(a.outputFrames == b.outputFrames, "analysis.output_frames");
+    check(a.constraints.size() == b.constraints.size(), "boundary_conditions (count)");
+    for (std::size_t i = 0; i < std::min(a.constraints.size(), b.constraints.size()); ++i) {
+        const CaseConstraint& x = a.constraints[i];
+        const CaseConstraint& y = b.constraints[i];
+        const std::string f = item("boundary_conditions", i);
+        check(x.level == y.level, f + ".level");
+        check(x.fixed == y.fixed, f + ".fixed");
+        for (int q = 0; q < 6; ++q) {
+            const auto k = static_cast<std::size_t>(q);
+            check(!x.fixed[k] || x.value[k] == y.value[k], f + ".values." + kDofValueKeys[q]);
+        }
+    }
+    check(a.loads.size() == b.loads.size(), "loads (count)");
+    for (std::size_t i = 0; i < std::min(a.loads.size(), b.loads.size()); ++i) {
+        const CaseLoad& x = a.loads[i];
+        const CaseLoad& y = b.loads[i];
+        const std::string f = item("loads", i);
+        check(x.kind == y.kind, f + ".type");
+        if (x.kind != y.kind) {
+            continue;
+        }
+        if (x.kind == CaseLoad::Kind::FollowerLoad) {
+            check(x.from == y.from, f + ".from");
+            check(x.to == y.to, f + ".to");
+            check(x.magnitude == y.magnitude, f + ".force_N");
+            continue;
+        }
+        check(x.level == y.level, f + ".level");
+        check(x.vector == y.vector, f + ".vector");
+        check(x.follower == y.follower, f + ".follower");
+        if (x.kind == CaseLoad::Kind::Force) {
+            check(x.point == y.point, f + ".point");
+            check(x.offset == y.offset, f + ".offset");
+        }
+    }
+    check(a.gravity == b.gravity, "gravity");
+    check(a.outputBasename == b.outputBasename, "output.basename");
+    return d;
+}
+
+void renumberCaseFields(SpineCase& c) {
+    for (std::size_t i = 0; i < c.constraints.size(); ++i) {
+        c.constraints[i].field = item("boundary_conditions", i);
+    }
+    for (std::size_t i = 0; i < c.loads.size(); ++i) {
+        c.loads[i].field = item("loads", i);
+    }
+}
+
+Vector3d caseForceResultant(const SpineCase& c) {
+    Vector3d f = Vector3d::Zero();
+    for (const CaseLoad& l : c.loads) {
+        if (l.kind == CaseLoad::Kind::Force) {
+            f += l.vector;
+        }
+    }
+    return f;
 }
 
 } // namespace spine::engine

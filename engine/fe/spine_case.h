@@ -12,7 +12,9 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +31,9 @@ public:
 inline constexpr int kCaseJsonVersion = 1;
 
 enum class CaseAnalysis { Static, Implicit, Explicit };
+
+/// DOF names in the order of CaseConstraint::fixed: "x", "y", "z", "rx", "ry", "rz" (dof 0..5).
+const char* caseDofName(int dof);
 
 /// DOFs of a vertebra fixed to prescribed values (SI: m, rad; world axes).
 struct CaseConstraint {
@@ -86,6 +91,52 @@ SpineCase parseSpineCase(const std::string& text, const std::string& origin,
 /// Reads a case file. Throws CaseFileError.
 SpineCase loadSpineCase(const std::filesystem::path& file);
 
+/// How caseToJson writes a case.
+enum class CaseJsonForm {
+    /// A case file: "format", "version" and the spine inline ("spine": {"overrides": <the whole
+    /// spine JSON document>}); only the analysis keys of the case's analysis type are written.
+    File,
+    /// A case object inside a project (engine/project): no "format", "version" or "spine" (the
+    /// project's spine is used); the analysis keys of both types are written, so switching the
+    /// type loses nothing.
+    InProject,
+};
+
+/// Writes every field of the case so that parsing the text gives the same case back: for
+/// CaseJsonForm::File parseSpineCase(caseToJson(c), ...) and for CaseJsonForm::InProject
+/// parseProjectCase(caseToJson(c, InProject), ...) reproduce every value bit for bit
+/// (caseDifferences is empty). Values shown in mm or degrees are written as the shortest decimal
+/// whose conversion (v * 1e-3, v * pi/180) gives the SI value back exactly; where no such decimal
+/// exists the exact SI value is written beside it under the key with the suffix "_si" (e.g.
+/// "x_mm": 1.2, "x_mm_si": 0.0012; "offset_mm_si": [...]). Not written: `file`, `origin`, and
+/// the `field` labels (positional, recomputed on reading); fields not used by a load's kind;
+/// values of DOFs that are not fixed.
+std::string caseToJson(const SpineCase& c, CaseJsonForm form = CaseJsonForm::File);
+
+/// Parses one case object of a project (written by caseToJson(c, CaseJsonForm::InProject)).
+/// Messages read "<origin>: <fieldPrefix><field>: ..." (e.g. "knee.slproj: cases[2].loads[0].
+/// force_N: expected an array of 3 numbers"). The case gets `spine` and `origin`. Structure and
+/// types are checked as in case files; the semantic checks that validateCase reports (a
+/// prescribed rotation without all three rotations fixed, dt_s > duration_s, analysis keys of
+/// the other analysis type, an empty "fixed" list) are accepted here so that a project with an
+/// unfinished case still opens. Throws CaseFileError.
+SpineCase parseProjectCase(const std::string& objectText, const std::string& origin,
+                           const std::string& fieldPrefix, const SpineSpec& spine);
+
+/// The fields in which two cases differ (empty: the same case), e.g. {"loads[0].vector",
+/// "analysis.dt"}. Ignores `file`, `origin` and the `field` labels; compares `spine` only if
+/// compareSpine (by its JSON text).
+std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
+                                         bool compareSpine = false);
+
+/// Gives every constraint and load its positional `field` label ("boundary_conditions[i]",
+/// "loads[i]"), as parsing does.
+void renumberCaseFields(SpineCase& c);
+
+/// The resultant of the case's force loads (N, world; moments and follower loads excluded): the
+/// force of a sweep frame is loadScale x |resultant|.
+Eigen::Vector3d caseForceResultant(const SpineCase& c);
+
 /// The spine beam model of a case with its boundary conditions, loads, gravity and damping.
 /// Throws CaseFileError naming the field (an unknown level, an under-constrained model, ...).
 SpineFeModel buildCaseModel(const SpineCase& c);
@@ -108,5 +159,21 @@ struct CaseOutcome {
 /// Builds and solves the case (allocates; not for the real-time thread). Throws CaseFileError for
 /// a bad case; a solver failure is reported in outcome.report (frames up to the failure kept).
 CaseOutcome solveSpineCase(const SpineCase& c);
+
+/// Progress and cancellation of a solve running on a worker thread.
+struct SolveControl {
+    /// Called on the solving thread: (0, total, "building the model") before the model is built,
+    /// (0, total, "solving") once it is compiled, then after load steps / time steps (static: after
+    /// every load step; dynamic: at most ~200 times, and after the last step) with
+    /// stage "load step k of n" / "time step k of n". total = load steps (static) or time steps.
+    std::function<void(int done, int total, const std::string& stage)> progress;
+    /// Polled between load steps / time steps; when true the solve stops with
+    /// report.status = FeStatus::Cancelled, message "cancelled after step k of n", and the frames
+    /// computed so far.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+/// solveSpineCase with progress reports and cancellation (see SolveControl).
+CaseOutcome solveSpineCase(const SpineCase& c, const SolveControl& control);
 
 } // namespace spine::engine

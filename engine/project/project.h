@@ -3,10 +3,10 @@
 // imported offline (solid FE) results. One JSON file, format "spinelab-project" (docs/project.md).
 //
 // Versions: kProjectVersion is what this program writes. Older documents are migrated on load
-// (ProjectLoadInfo says from what): a plain spine file ("spinelab-spine", what SpineLab saved before
-// projects existed) opens as a project with that spine and the shipped load cases. A file of a newer
-// version, a truncated file or a field of the wrong type is refused with a ProjectFileError naming
-// the file and the field; the file on disk is never touched by a failed load.
+// (ProjectLoadInfo says from what): a plain spine file ("spinelab-spine", what SpineLab saved
+// before projects existed) opens as a project with that spine and the shipped load cases. A file of
+// a newer version, a truncated file or a field of the wrong type is refused with a ProjectFileError
+// naming the file and the field; the file on disk is never touched by a failed load.
 #pragma once
 
 #include "engine/anatomy/spine_spec.h"
@@ -101,5 +101,18 @@ SpineCase caseForSolve(const Project& project, int index,
 /// Index of the case called `name` (exact match), or of the 1-based number given as text; nullopt
 /// if none.
 std::optional<int> findCase(const Project& project, const std::string& nameOrNumber);
+
+/// Where the shipped load cases are: $SPINELAB_CASES_DIR if set, else the "cases" directory beside
+/// the data directory (resources/cases in the source tree, share/spinelab/cases installed).
+/// Throws DataError if it does not exist.
+std::filesystem::path defaultCasesDirectory();
+
+/// A file name stem for a case's results: its output basename, else its name reduced to letters,
+/// digits, '-' and '_' (e.g. "t1_40_n_posterior-anterior"), else "case<number>".
+std::string caseResultsBasename(const SpineCase& c, int index);
+
+/// `file` of a session or offline result resolved against the project file's directory.
+std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile,
+                                         const std::filesystem::path& file);
 
 } // namespace spine::engine

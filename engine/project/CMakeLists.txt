@@ -1,0 +1,10 @@
+# engine/project: the SpineLab project document (spine, load cases, snapshots, sessions, offline
+# results) as one JSON file. C++20 only: no Qt, no VTK.
+add_library(spine_project STATIC
+    project.cpp
+)
+add_library(spine::project ALIAS spine_project)
+target_include_directories(spine_project PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(spine_project PUBLIC spine_fe spine_anatomy PRIVATE nlohmann_json::nlohmann_json)
+spinelab_target_defaults(spine_project)

@@ -1,0 +1,448 @@
+#include "engine/project/project.h"
+
+#include "engine/anatomy/csv_table.h"
+#include "engine/anatomy/spec_json.h"
+#include "engine/anatomy/template_data.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+namespace spine::engine {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using OJson = nlohmann::ordered_json;
+
+constexpr const char* kFormat = "spinelab-project";
+
+class ProjectReader {
+public:
+    explicit ProjectReader(std::string origin) : m_origin(std::move(origin)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+        throw ProjectFileError(m_origin + ": " + field + ": " + what);
+    }
+    void allowKeys(const Json& j, const std::string& field,
+                   std::initializer_list<const char*> keys) const {
+        if (!j.is_object()) {
+            fail(field, "expected an object");
+        }
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            bool ok = false;
+            std::string known;
+            for (const char* k : keys) {
+                ok = ok || it.key() == k;
+                known += (known.empty() ? "" : ", ") + std::string(k);
+            }
+            if (!ok) {
+                fail(field.empty() ? it.key() : field + "." + it.key(),
+                     "unknown key (known: " + known + ")");
+            }
+        }
+    }
+    std::string string(const Json& j, const std::string& field) const {
+        if (!j.is_string()) {
+            fail(field, "expected a string");
+        }
+        return j.get<std::string>();
+    }
+    std::string optionalString(const Json& obj, const char* key, const std::string& field) const {
+        return obj.contains(key) ? string(obj[key], field + "." + key) : std::string();
+    }
+    std::string requiredString(const Json& obj, const char* key, const std::string& field) const {
+        if (!obj.contains(key)) {
+            fail(field + "." + key, "missing");
+        }
+        return string(obj[key], field + "." + key);
+    }
+    const Json& array(const Json& obj, const char* key) const {
+        const Json& a = obj[key];
+        if (!a.is_array()) {
+            fail(key, "expected an array");
+        }
+        return a;
+    }
+    int integer(const Json& j, const std::string& field) const {
+        if (!j.is_number() || !std::isfinite(j.get<double>()) ||
+            j.get<double>() != std::floor(j.get<double>()) || std::abs(j.get<double>()) > 1e9) {
+            fail(field, "expected an integer");
+        }
+        return static_cast<int>(j.get<double>());
+    }
+    SpineSpec spine(const Json& j, const std::string& field, const SpineSpec& base) const {
+        if (!j.is_object()) {
+            fail(field, "expected an object (a spine JSON document, \"format\": "
+                        "\"spinelab-spine\")");
+        }
+        try {
+            return specFromJson(j.dump(), base, m_origin + ": " + field);
+        } catch (const SpecFileError& e) {
+            throw ProjectFileError(e.what());
+        }
+    }
+    const std::string& origin() const { return m_origin; }
+
+private:
+    std::string m_origin;
+};
+
+std::string item(const char* field, std::size_t i) {
+    return std::string(field) + "[" + std::to_string(i) + "]";
+}
+
+SpineSpec templateSpec(const std::string& origin) {
+    try {
+        return defaultSpineSpec();
+    } catch (const std::exception& e) {
+        throw ProjectFileError(origin + ": the default spine template cannot be read: " + e.what());
+    }
+}
+
+OJson spineJson(const SpineSpec& s) {
+    return OJson::parse(specToJson(s));
+}
+
+} // namespace
+
+fs::path defaultCasesDirectory() {
+    if (const char* env = std::getenv("SPINELAB_CASES_DIR"); env != nullptr && *env != 0) {
+        const fs::path p(env);
+        if (!fs::is_directory(p)) {
+            throw DataError("SPINELAB_CASES_DIR=" + p.string() + " is not a directory");
+        }
+        return p;
+    }
+    const fs::path data = defaultDataDirectory();
+    // resources/data -> resources/cases; <prefix>/share/spinelab/data -> .../spinelab/cases
+    // (packaging/CMakeLists.txt installs both side by side).
+    const fs::path p = data.lexically_normal().parent_path() / "cases";
+    std::error_code ec;
+    if (!fs::is_directory(p, ec)) {
+        throw DataError("the shipped load cases were not found: " + p.string() +
+                        " does not exist (it is installed beside the data directory " +
+                        data.string() + "; set SPINELAB_CASES_DIR)");
+    }
+    return p;
+}
+
+std::vector<SpineCase> defaultLoadCases() {
+    const fs::path dir = defaultCasesDirectory();
+    std::vector<SpineCase> cases;
+    for (const char* name : {"t1_40N_pa.json", "prone_t12_press.json", "t1_forward_sweep.json"}) {
+        const fs::path file = dir / name;
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec)) {
+            throw DataError("the shipped load case " + file.string() + " is missing");
+        }
+        SpineCase c;
+        try {
+            c = loadSpineCase(file);
+        } catch (const CaseFileError& e) {
+            throw DataError(std::string("the shipped load case cannot be read: ") + e.what());
+        }
+        c.file.clear();
+        c.origin.clear();
+        renumberCaseFields(c);
+        cases.push_back(std::move(c));
+    }
+    return cases;
+}
+
+Project defaultProject() {
+    Project p;
+    p.spine = defaultSpineSpec();
+    p.cases = defaultLoadCases();
+    for (SpineCase& c : p.cases) {
+        c.spine = p.spine;
+    }
+    return p;
+}
+
+std::string projectToJson(const Project& project) {
+    OJson j;
+    j["format"] = kFormat;
+    j["version"] = kProjectVersion;
+    j["spine"] = spineJson(project.spine);
+    OJson cases = OJson::array();
+    for (const SpineCase& c : project.cases) {
+        cases.push_back(OJson::parse(caseToJson(c, CaseJsonForm::InProject)));
+    }
+    j["cases"] = cases;
+    j["active_case"] = project.activeCase;
+    OJson snaps = OJson::array();
+    for (const ProjectSnapshot& s : project.snapshots) {
+        snaps.push_back({{"name", s.name}, {"created", s.created}, {"spine", spineJson(s.spine)}});
+    }
+    j["snapshots"] = snaps;
+    OJson sessions = OJson::array();
+    for (const RecordedSession& s : project.sessions) {
+        sessions.push_back(
+            {{"name", s.name}, {"recorded", s.recorded}, {"file", s.file.generic_string()}});
+    }
+    j["sessions"] = sessions;
+    OJson results = OJson::array();
+    for (const OfflineResultRef& r : project.offlineResults) {
+        results.push_back({{"name", r.name},
+                           {"case", r.caseName},
+                           {"imported", r.imported},
+                           {"file", r.file.generic_string()}});
+    }
+    j["offline_results"] = results;
+    return j.dump(2) + "\n";
+}
+
+Project projectFromJson(const std::string& text, const std::string& origin, const fs::path& baseDir,
+                        ProjectLoadInfo* info) {
+    (void)baseDir; // paths are kept as written (relative to the project file); see
+                   // resolveProjectPath
+    const ProjectReader r(origin);
+    Json j;
+    try {
+        j = Json::parse(text);
+    } catch (const Json::parse_error& e) {
+        throw ProjectFileError(origin +
+                               ": not valid JSON (the file is truncated or corrupt): " + e.what());
+    }
+    if (!j.is_object()) {
+        throw ProjectFileError(origin + ": expected a JSON object (a SpineLab project)");
+    }
+    const std::string format =
+        j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
+    ProjectLoadInfo local;
+    ProjectLoadInfo& in = info != nullptr ? *info : local;
+    in = ProjectLoadInfo{};
+    if (format == "spinelab-spine") {
+        // A spine file (what SpineLab saved before projects): the spine with the shipped cases.
+        int v = 1;
+        if (j.contains("version") && j["version"].is_number()) {
+            v = static_cast<int>(j["version"].get<double>());
+        }
+        Project p;
+        try {
+            p.spine = specFromJson(text, templateSpec(origin), origin);
+        } catch (const SpecFileError& e) {
+            throw ProjectFileError(e.what());
+        }
+        try {
+            p.cases = defaultLoadCases();
+        } catch (const std::exception& e) {
+            throw ProjectFileError(origin + ": opening a spine file as a project: " + e.what());
+        }
+        for (SpineCase& c : p.cases) {
+            c.spine = p.spine;
+        }
+        in.fileVersion = 0;
+        in.migrated = true;
+        in.migratedFrom = "spinelab-spine version " + std::to_string(v);
+        return p;
+    }
+    if (format != kFormat) {
+        r.fail("format", "missing or not \"spinelab-project\" (nor \"spinelab-spine\"); this is "
+                         "not a SpineLab project");
+    }
+    if (!j.contains("version")) {
+        r.fail("version", "missing");
+    }
+    const int version = r.integer(j["version"], "version");
+    if (version < 1) {
+        r.fail("version", "expected 1 or more, got " + std::to_string(version));
+    }
+    if (version > kProjectVersion) {
+        r.fail("version", "this file was written by a newer SpineLab (project version " +
+                              std::to_string(version) + ", this program reads up to " +
+                              std::to_string(kProjectVersion) + ")");
+    }
+    r.allowKeys(j, "",
+                {"format", "version", "spine", "cases", "active_case", "snapshots", "sessions",
+                 "offline_results"});
+    const SpineSpec base = templateSpec(origin);
+    Project p;
+    if (!j.contains("spine")) {
+        r.fail("spine", "missing");
+    }
+    p.spine = r.spine(j["spine"], "spine", base);
+    if (j.contains("cases")) {
+        const Json& cases = r.array(j, "cases");
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const std::string f = item("cases", i);
+            if (!cases[i].is_object()) {
+                r.fail(f, "expected an object (a load case)");
+            }
+            try {
+                p.cases.push_back(parseProjectCase(cases[i].dump(), origin, f, p.spine));
+            } catch (const CaseFileError& e) {
+                throw ProjectFileError(e.what());
+            }
+            p.cases.back().origin.clear();
+        }
+    }
+    if (j.contains("active_case")) {
+        p.activeCase = r.integer(j["active_case"], "active_case");
+        const int hi = std::max(0, static_cast<int>(p.cases.size()) - 1);
+        if (p.activeCase < 0 || p.activeCase > hi) {
+            r.fail("active_case", "expected an index in [0, " + std::to_string(hi) + "], got " +
+                                      std::to_string(p.activeCase));
+        }
+    }
+    if (j.contains("snapshots")) {
+        const Json& a = r.array(j, "snapshots");
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::string f = item("snapshots", i);
+            r.allowKeys(a[i], f, {"name", "created", "spine"});
+            ProjectSnapshot s;
+            s.name = r.requiredString(a[i], "name", f);
+            s.created = r.optionalString(a[i], "created", f);
+            if (!a[i].contains("spine")) {
+                r.fail(f + ".spine", "missing");
+            }
+            s.spine = r.spine(a[i]["spine"], f + ".spine", base);
+            p.snapshots.push_back(std::move(s));
+        }
+    }
+    if (j.contains("sessions")) {
+        const Json& a = r.array(j, "sessions");
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::string f = item("sessions", i);
+            r.allowKeys(a[i], f, {"name", "recorded", "file"});
+            RecordedSession s;
+            s.name = r.requiredString(a[i], "name", f);
+            s.recorded = r.optionalString(a[i], "recorded", f);
+            s.file = r.requiredString(a[i], "file", f);
+            p.sessions.push_back(std::move(s));
+        }
+    }
+    if (j.contains("offline_results")) {
+        const Json& a = r.array(j, "offline_results");
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::string f = item("offline_results", i);
+            r.allowKeys(a[i], f, {"name", "case", "imported", "file"});
+            OfflineResultRef o;
+            o.name = r.requiredString(a[i], "name", f);
+            o.caseName = r.optionalString(a[i], "case", f);
+            o.imported = r.optionalString(a[i], "imported", f);
+            o.file = r.requiredString(a[i], "file", f);
+            p.offlineResults.push_back(std::move(o));
+        }
+    }
+    in.fileVersion = version;
+    return p;
+}
+
+Project loadProject(const fs::path& file, ProjectLoadInfo* info) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        throw ProjectFileError(file.string() + ": cannot open the project file");
+    }
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (in.bad()) {
+        throw ProjectFileError(file.string() + ": cannot read the project file");
+    }
+    return projectFromJson(s.str(), file.filename().string(), file.parent_path(), info);
+}
+
+void saveProject(const fs::path& file, const Project& project) {
+    const std::string text = projectToJson(project);
+    // Never write a document that would not open again.
+    try {
+        projectFromJson(text, file.filename().string(), file.parent_path());
+    } catch (const ProjectFileError& e) {
+        throw ProjectFileError("cannot save " + file.string() +
+                               ": the project would not read back: " + e.what());
+    }
+    static std::atomic<unsigned> counter{0};
+    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+    const fs::path tmp =
+        file.parent_path() / ("." + file.filename().string() + ".tmp-" + std::to_string(stamp) +
+                              "-" + std::to_string(counter.fetch_add(1)));
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) {
+            throw ProjectFileError("cannot save " + file.string() + ": cannot create " +
+                                   tmp.string());
+        }
+        out << text;
+        out.flush();
+        if (!out) {
+            out.close();
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw ProjectFileError("cannot save " + file.string() + ": writing " + tmp.string() +
+                                   " failed (disk full?)");
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, file, ec);
+    if (ec) {
+        std::error_code ignore;
+        fs::remove(tmp, ignore);
+        throw ProjectFileError("cannot save " + file.string() + ": " + ec.message());
+    }
+}
+
+std::string caseResultsBasename(const SpineCase& c, int index) {
+    if (!c.outputBasename.empty()) {
+        return c.outputBasename;
+    }
+    std::string s;
+    for (const char ch : c.name) {
+        const auto u = static_cast<unsigned char>(ch);
+        if (std::isalnum(u) != 0 || ch == '-' || ch == '_') {
+            s += static_cast<char>(std::tolower(u));
+        } else if (!s.empty() && s.back() != '_') {
+            s += '_';
+        }
+    }
+    while (!s.empty() && s.back() == '_') {
+        s.pop_back();
+    }
+    return s.empty() ? "case" + std::to_string(index + 1) : s;
+}
+
+SpineCase caseForSolve(const Project& project, int index, const std::string& projectName) {
+    if (index < 0 || index >= static_cast<int>(project.cases.size())) {
+        throw ProjectFileError(projectName + ": cases[" + std::to_string(index) +
+                               "]: no such load case (the project has " +
+                               std::to_string(project.cases.size()) + ")");
+    }
+    SpineCase c = project.cases[static_cast<std::size_t>(index)];
+    c.spine = project.spine;
+    c.origin = projectName + ": cases[" + std::to_string(index) + "]";
+    c.file.clear();
+    renumberCaseFields(c);
+    c.outputBasename = caseResultsBasename(c, index);
+    return c;
+}
+
+std::optional<int> findCase(const Project& project, const std::string& nameOrNumber) {
+    for (std::size_t i = 0; i < project.cases.size(); ++i) {
+        if (project.cases[i].name == nameOrNumber) {
+            return static_cast<int>(i);
+        }
+    }
+    if (nameOrNumber.empty() || nameOrNumber.size() > 9 ||
+        nameOrNumber.find_first_not_of("0123456789") != std::string::npos) {
+        return std::nullopt;
+    }
+    const int n = std::stoi(nameOrNumber);
+    if (n >= 1 && n <= static_cast<int>(project.cases.size())) {
+        return n - 1;
+    }
+    return std::nullopt;
+}
+
+fs::path resolveProjectPath(const fs::path& projectFile, const fs::path& file) {
+    return file.is_absolute() ? file : projectFile.parent_path() / file;
+}
+
+} // namespace spine::engine

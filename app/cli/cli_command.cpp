@@ -4,6 +4,7 @@
 #include "app/cli/export_model_command.h"
 #include "app/cli/info_command.h"
 #include "app/cli/measure_command.h"
+#include "app/cli/project_command.h"
 #include "app/cli/solve_command.h"
 
 #include <ostream>
@@ -27,6 +28,14 @@ const std::vector<CliCommand>& cliCommands() {
          "solve a static/dynamic spine FE case; per-vertebra results as CSV and JSON", &runSolve},
         {"export-model", "export-model CASE.json [-o F]",
          "write the compiled beam FE model of a case as JSON", &runExportModel},
+        {"new-project", "new-project FILE [--spine S]",
+         "write a new project: default (or given) spine and the shipped load cases",
+         &runNewProject},
+        {"cases", "cases PROJECT", "list a project's load cases and their validation problems",
+         &runCases},
+        {"run", "run PROJECT [--case C]",
+         "validate, solve and write the results of a project's load case (--all: every case)",
+         &runRun},
     };
     return commands;
 }

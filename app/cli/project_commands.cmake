@@ -1,0 +1,5 @@
+# spinelab-cli project commands (new-project, cases, run): included by app/CMakeLists.txt.
+target_sources(spinelab_cli PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/project_command.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/project_command.h
+)

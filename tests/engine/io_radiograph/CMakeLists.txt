@@ -6,6 +6,7 @@ add_executable(test_io_radiograph
     test_cobb_from_marks.cpp
     test_edge_snap.cpp
     test_radiograph_io.cpp
+    test_radiograph_study.cpp
 )
 target_include_directories(test_io_radiograph SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_io_radiograph PRIVATE spine::io_radiograph spine::anatomy

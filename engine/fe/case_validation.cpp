@@ -368,7 +368,12 @@ std::vector<CaseProblem> validateCase(const SpineCase& c) {
         if (!knownLevel(l.level, l.field + ".level")) {
             continue;
         }
-        if (l.kind == CaseLoad::Kind::Force && l.point != 0) {
+        if (l.kind == CaseLoad::Kind::Force && l.point != 0 &&
+            !(l.point >= 'A' && l.point <= 'E')) {
+            out.add(Severity::Error, l.level, -1, l.field + ".point",
+                    std::string("'") + l.point +
+                        "' is not a landmark: use the body centre or a landmark A to E");
+        } else if (l.kind == CaseLoad::Kind::Force && l.point != 0) {
             const Vector3d p = m.landmark(l.level, l.point);
             if (!p.allFinite() || p.squaredNorm() == 0) {
                 out.add(Severity::Error, l.level, -1, l.field + ".point",

@@ -678,6 +678,11 @@ SpineFeModel buildCaseModel(const SpineCase& c) {
             m.spec.moments.push_back(s);
             continue;
         }
+        if (l.kind == CaseLoad::Kind::Force && l.point != 0 &&
+            !(l.point >= 'A' && l.point <= 'E')) {
+            fail(l.field + ".point",
+                 std::string("'") + l.point + "' is not a landmark (A to E, or the centre)");
+        }
         FeForceSpec s;
         s.at.node = node;
         s.at.point = m.landmark(l.level, l.point == 0 ? 'O' : l.point) + l.offset;
@@ -718,8 +723,14 @@ CaseOutcome solveSpineCase(const SpineCase& c) {
 
 CaseOutcome solveSpineCase(const SpineCase& c, const SolveControl& control) {
     CaseOutcome out;
-    const int plannedTotal =
-        c.analysis == CaseAnalysis::Static ? c.loadSteps : 0; // dynamic: known once dt is
+    // Dynamic: the number of time steps; 0 while unknown (explicit with the stable-step default).
+    int plannedTotal = c.loadSteps;
+    if (c.analysis != CaseAnalysis::Static) {
+        plannedTotal =
+            c.dt > 0 ? static_cast<int>(std::min<long>(std::max(1L, std::lround(c.duration / c.dt)),
+                                                       std::numeric_limits<int>::max()))
+                     : 0;
+    }
     auto report = [&](int done, int total, const std::string& stage) {
         if (control.progress) {
             control.progress(done, total, stage);

@@ -165,7 +165,8 @@ struct SolveControl {
     /// Called on the solving thread: (0, total, "building the model") before the model is built,
     /// (0, total, "solving") once it is compiled, then after load steps / time steps (static: after
     /// every load step; dynamic: at most ~200 times, and after the last step) with
-    /// stage "load step k of n" / "time step k of n". total = load steps (static) or time steps.
+    /// stage "load step k of n" / "time step k of n". total = load steps (static) or time steps
+    /// (in the "building the model" report 0 if not yet known: explicit with the default dt).
     std::function<void(int done, int total, const std::string& stage)> progress;
     /// Polled between load steps / time steps; when true the solve stops with
     /// report.status = FeStatus::Cancelled, message "cancelled after step k of n", and the frames

@@ -4,3 +4,10 @@ target_link_libraries(test_cli_anatomy PRIVATE spine::cli nlohmann_json::nlohman
     GTest::gtest_main)
 spinelab_target_defaults(test_cli_anatomy)
 gtest_discover_tests(test_cli_anatomy TEST_PREFIX "cli." DISCOVERY_TIMEOUT 30)
+
+# spinelab-cli new-project / cases / run (docs/project.md), against the engine's own solve.
+add_executable(test_cli_project test_cli_project.cpp)
+target_link_libraries(test_cli_project PRIVATE spine::cli nlohmann_json::nlohmann_json
+    GTest::gtest_main)
+spinelab_target_defaults(test_cli_project)
+gtest_discover_tests(test_cli_project TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,263 @@
+// The project document: exact round trip of every part, atomic save, migration of a spine file,
+// and refusal of truncated, wrong-typed and newer files with the file and field named and the file
+// on disk left untouched.
+#include "engine/anatomy/spec_json.h"
+#include "engine/anatomy/template_data.h"
+#include "engine/fe/case_validation.h"
+#include "engine/project/project.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace spine::engine {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ProjectFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        m_dir = fs::temp_directory_path() /
+                ("spinelab-project-" +
+                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+
+    fs::path write(const std::string& name, const std::string& text) const {
+        const fs::path p = m_dir / name;
+        std::ofstream(p, std::ios::binary) << text;
+        return p;
+    }
+    static std::string read(const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+    /// Loading `text` fails with a message containing every `parts`, and the file is unchanged.
+    void expectRefused(const std::string& text, std::initializer_list<std::string> parts) const {
+        const fs::path p = write("bad.slproj", text);
+        const auto before = fs::last_write_time(p);
+        try {
+            loadProject(p);
+            ADD_FAILURE() << "accepted: " << text.substr(0, 200);
+        } catch (const ProjectFileError& e) {
+            const std::string w = e.what();
+            EXPECT_NE(w.find("bad.slproj"), std::string::npos) << w;
+            for (const std::string& part : parts) {
+                EXPECT_NE(w.find(part), std::string::npos) << "expected '" << part << "' in " << w;
+            }
+        }
+        EXPECT_EQ(read(p), text);
+        EXPECT_EQ(fs::last_write_time(p), before);
+    }
+
+    fs::path m_dir;
+};
+
+Project richProject() {
+    Project p = defaultProject();
+    p.spine.subject.height = 1.6523456789012345;
+    p.cases[1].constraints.push_back({});
+    p.cases[1].constraints.back().level = "L3";
+    p.cases[1].constraints.back().fixed = {true, false, true, false, false, false};
+    p.cases[1].constraints.back().value = {0.00123456789, 0, -3.0e-4, 0, 0, 0};
+    CaseLoad m;
+    m.kind = CaseLoad::Kind::Moment;
+    m.level = "L1";
+    m.vector = Eigen::Vector3d(0.1, -2.5, 7.0 / 3.0);
+    p.cases[1].loads.push_back(m);
+    p.cases[2].gravity = Eigen::Vector3d(0, -9.80665, 0);
+    p.cases[2].analysis = CaseAnalysis::Explicit;
+    p.cases[2].dt = 0;
+    renumberCaseFields(p.cases[1]);
+    p.activeCase = 2;
+    ProjectSnapshot s;
+    s.name = "before correction";
+    s.created = "2026-12-13T21:40:00Z";
+    s.spine = p.spine;
+    s.spine.subject.mass = 61.25;
+    p.snapshots.push_back(s);
+    p.sessions.push_back({"push on T7", "2026-12-13T21:45:00Z", "sessions/push_t7.slsession"});
+    p.offlineResults.push_back(
+        {"solid T9-pelvis", "Prone patient, press on T12", "2026-12-13T22:00:00Z", "fea/job.frd"});
+    return p;
+}
+
+void expectSame(const Project& a, const Project& b) {
+    EXPECT_EQ(specToJson(a.spine), specToJson(b.spine));
+    ASSERT_EQ(a.cases.size(), b.cases.size());
+    for (std::size_t i = 0; i < a.cases.size(); ++i) {
+        const std::vector<std::string> d = caseDifferences(a.cases[i], b.cases[i]);
+        EXPECT_TRUE(d.empty()) << "cases[" << i << "] differ in " << (d.empty() ? "" : d[0]);
+        EXPECT_EQ(specToJson(b.cases[i].spine), specToJson(b.spine)); // the project's spine
+    }
+    EXPECT_EQ(a.activeCase, b.activeCase);
+    ASSERT_EQ(a.snapshots.size(), b.snapshots.size());
+    for (std::size_t i = 0; i < a.snapshots.size(); ++i) {
+        EXPECT_EQ(a.snapshots[i].name, b.snapshots[i].name);
+        EXPECT_EQ(a.snapshots[i].created, b.snapshots[i].created);
+        EXPECT_EQ(specToJson(a.snapshots[i].spine), specToJson(b.snapshots[i].spine));
+    }
+    ASSERT_EQ(a.sessions.size(), b.sessions.size());
+    for (std::size_t i = 0; i < a.sessions.size(); ++i) {
+        EXPECT_EQ(a.sessions[i].name, b.sessions[i].name);
+        EXPECT_EQ(a.sessions[i].recorded, b.sessions[i].recorded);
+        EXPECT_EQ(a.sessions[i].file, b.sessions[i].file);
+    }
+    ASSERT_EQ(a.offlineResults.size(), b.offlineResults.size());
+    for (std::size_t i = 0; i < a.offlineResults.size(); ++i) {
+        EXPECT_EQ(a.offlineResults[i].name, b.offlineResults[i].name);
+        EXPECT_EQ(a.offlineResults[i].caseName, b.offlineResults[i].caseName);
+        EXPECT_EQ(a.offlineResults[i].file, b.offlineResults[i].file);
+    }
+}
+
+TEST(Project, DefaultProjectHasTheShippedCases) {
+    const Project p = defaultProject();
+    ASSERT_EQ(p.cases.size(), 3u);
+    EXPECT_EQ(p.cases[0].name, "T1 40 N posterior-anterior, pelvis fixed");
+    EXPECT_EQ(p.cases[1].name, "Prone patient, press on T12");
+    EXPECT_EQ(p.cases[2].name, "Increasing forward force on T1");
+    EXPECT_EQ(p.activeCase, 0);
+    EXPECT_EQ(findCase(p, "Prone patient, press on T12"), 1);
+    EXPECT_EQ(findCase(p, "3"), 2);
+    EXPECT_EQ(findCase(p, "4"), std::nullopt);
+    EXPECT_EQ(findCase(p, "0"), std::nullopt);
+    EXPECT_EQ(findCase(p, "prone"), std::nullopt);
+    const SpineCase c = caseForSolve(p, 1, "p.slproj");
+    EXPECT_EQ(c.origin, "p.slproj: cases[1]");
+    EXPECT_EQ(c.outputBasename, "prone_t12_press");
+    EXPECT_THROW(caseForSolve(p, 3, "p.slproj"), ProjectFileError);
+}
+
+TEST(Project, JsonRoundTripIsExact) {
+    const Project p = richProject();
+    const std::string text = projectToJson(p);
+    ProjectLoadInfo info;
+    const Project back = projectFromJson(text, "p.slproj", {}, &info);
+    EXPECT_FALSE(info.migrated);
+    EXPECT_EQ(info.fileVersion, kProjectVersion);
+    expectSame(p, back);
+    EXPECT_EQ(projectToJson(back), text);
+    const auto j = nlohmann::json::parse(text);
+    EXPECT_EQ(j["format"], "spinelab-project");
+    EXPECT_EQ(j["version"], kProjectVersion);
+    EXPECT_FALSE(j["cases"][0].contains("spine")); // the project's spine is used
+}
+
+TEST_F(ProjectFiles, SaveIsAtomicAndReadsBack) {
+    const fs::path file = m_dir / "patient.slproj";
+    Project p = richProject();
+    saveProject(file, p);
+    expectSame(p, loadProject(file));
+    // Save over it: replaced, no temporary file left beside it.
+    p.cases[0].name = "renamed";
+    saveProject(file, p);
+    EXPECT_EQ(loadProject(file).cases[0].name, "renamed");
+    int entries = 0;
+    for (const auto& e : fs::directory_iterator(m_dir)) {
+        (void)e;
+        ++entries;
+    }
+    EXPECT_EQ(entries, 1);
+}
+
+TEST_F(ProjectFiles, ADocumentThatWouldNotReadBackIsNotSaved) {
+    const fs::path file = m_dir / "patient.slproj";
+    Project p = defaultProject();
+    saveProject(file, p);
+    const std::string before = read(file);
+    p.cases[0].hhtAlpha = 0.5; // outside [-1/3, 0]
+    try {
+        saveProject(file, p);
+        ADD_FAILURE() << "saved";
+    } catch (const ProjectFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("cases[0].analysis.hht_alpha"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(read(file), before);
+    // Into a directory that does not exist: refused, nothing created.
+    EXPECT_THROW(saveProject(m_dir / "missing" / "p.slproj", defaultProject()), ProjectFileError);
+    EXPECT_FALSE(fs::exists(m_dir / "missing"));
+}
+
+TEST_F(ProjectFiles, SpineFileOpensAsAProjectWithTheShippedCases) {
+    SpineSpec spec = defaultSpineSpec();
+    spec.subject.height = 1.62;
+    spec.subject.sex = Sex::Female;
+    const std::string text = specToJson(spec);
+    const fs::path file = write("patient.json", text);
+    const auto before = fs::last_write_time(file);
+    ProjectLoadInfo info;
+    const Project p = loadProject(file, &info);
+    EXPECT_TRUE(info.migrated);
+    EXPECT_EQ(info.fileVersion, 0);
+    EXPECT_EQ(info.migratedFrom, "spinelab-spine version 1");
+    EXPECT_EQ(specToJson(p.spine), text);
+    ASSERT_EQ(p.cases.size(), defaultLoadCases().size());
+    EXPECT_EQ(specToJson(caseForSolve(p, 0).spine), text);
+    EXPECT_EQ(read(file), text); // never written on load
+    EXPECT_EQ(fs::last_write_time(file), before);
+    // Saved, it is a project of the current version.
+    saveProject(m_dir / "patient.slproj", p);
+    ProjectLoadInfo again;
+    loadProject(m_dir / "patient.slproj", &again);
+    EXPECT_FALSE(again.migrated);
+}
+
+TEST_F(ProjectFiles, BadFilesAreRefusedNamingFileAndFieldAndLeftUntouched) {
+    const std::string good = projectToJson(defaultProject());
+    auto with = [&](const std::function<void(nlohmann::json&)>& edit) {
+        nlohmann::json j = nlohmann::json::parse(good);
+        edit(j);
+        return j.dump(1);
+    };
+    expectRefused(good.substr(0, good.size() / 2), {"not valid JSON", "truncated"});
+    expectRefused("", {"not valid JSON"});
+    expectRefused(with([](nlohmann::json& j) { j["version"] = 2; }),
+                  {"written by a newer SpineLab (project version 2, this program reads up to 1)"});
+    expectRefused(with([](nlohmann::json& j) { j["cases"] = 3; }), {"cases: expected an array"});
+    expectRefused(with([](nlohmann::json& j) { j["cases"][0]["loads"][0]["force_N"] = "x"; }),
+                  {"cases[0].loads[0].force_N: expected an array of 3 numbers"});
+    expectRefused(with([](nlohmann::json& j) { j["cases"][1]["analysis"]["load_steps"] = 2.5; }),
+                  {"cases[1].analysis.load_steps"});
+    expectRefused(with([](nlohmann::json& j) { j["colour"] = "red"; }), {"colour: unknown key"});
+    expectRefused(with([](nlohmann::json& j) { j["cases"][2]["colour"] = "red"; }),
+                  {"cases[2].colour: unknown key"});
+    expectRefused(with([](nlohmann::json& j) { j["active_case"] = 7; }), {"active_case"});
+    expectRefused(with([](nlohmann::json& j) { j["spine"] = 1; }), {"spine: expected an object"});
+    expectRefused(with([](nlohmann::json& j) { j["spine"]["subject"]["height_m"] = "tall"; }),
+                  {"spine", "height_m"});
+    expectRefused(with([](nlohmann::json& j) { j.erase("version"); }), {"version: missing"});
+    expectRefused(with([](nlohmann::json& j) { j["format"] = "spinelab-case"; }),
+                  {"format", "not a SpineLab project"});
+    expectRefused(with([](nlohmann::json& j) {
+                      j["sessions"] = nlohmann::json::array({{{"name", "s"}}});
+                  }),
+                  {"sessions[0].file: missing"});
+    expectRefused(with([](nlohmann::json& j) {
+                      j["snapshots"] = nlohmann::json::array({{{"name", "s"}, {"spine", 2}}});
+                  }),
+                  {"snapshots[0].spine: expected an object"});
+}
+
+TEST_F(ProjectFiles, UnfinishedCasesSaveAndOpenAndAreReportedByValidation) {
+    Project p = defaultProject();
+    p.cases[0].constraints.clear(); // under-constrained: the user is still editing
+    const fs::path file = m_dir / "p.slproj";
+    saveProject(file, p);
+    const Project back = loadProject(file);
+    EXPECT_TRUE(back.cases[0].constraints.empty());
+    const std::vector<CaseProblem> problems = validateCase(caseForSolve(back, 0));
+    EXPECT_TRUE(hasErrors(problems));
+}
+
+} // namespace
+} // namespace spine::engine

@@ -1,23 +1,32 @@
 #include "widgets/spine_view.h"
 
 #include "engine/geometry/spine_meshes.h"
+#include "widgets/results_poses.h"
 #include "widgets/units.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QImageWriter>
+#include <QMouseEvent>
 #include <QTimer>
 
 #include <vtkActor.h>
+#include <vtkAppendPolyData.h>
+#include <vtkArrowSource.h>
 #include <vtkAxesActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkCommand.h>
+#include <vtkConeSource.h>
+#include <vtkCubeSource.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericRenderWindowInteractor.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkPointData.h>
@@ -28,9 +37,13 @@
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTubeFilter.h>
 
 #include <algorithm>
 #include <array>
@@ -122,6 +135,161 @@ void setColor(vtkActor* actor, const QColor& c) {
 
 QString tr(const char* text) {
     return QCoreApplication::translate("spine::widgets::SpineView", text);
+}
+
+// Glyph colours: supports in a grounded teal, forces red, moments violet, the selected load yellow.
+const QColor kSupportColor = QColor::fromRgbF(0.10f, 0.72f, 0.62f);
+const QColor kSupportDarkColor = QColor::fromRgbF(0.04f, 0.30f, 0.26f);
+const QColor kForceColor = QColor::fromRgbF(0.92f, 0.18f, 0.14f);
+const QColor kMomentColor = QColor::fromRgbF(0.62f, 0.30f, 0.92f);
+const QColor kSelectedLoadColor = QColor::fromRgbF(1.0f, 0.86f, 0.12f);
+const QColor kGhostColor = QColor::fromRgbF(0.72f, 0.74f, 0.78f);
+constexpr double kGhostOpacity = 0.22;
+constexpr double kDragHandlePx = 12.0;
+
+/// A unit vector perpendicular to a (any).
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& a) {
+    const Eigen::Vector3d t =
+        std::abs(a.x()) < 0.8 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    return a.cross(t).normalized();
+}
+
+/// Transforms polydata (mm) by a rotation taking the x axis to `axis`, a uniform scale and a
+/// translation to `origin`.
+vtkSmartPointer<vtkPolyData> placed(vtkPolyData* in, const Eigen::Vector3d& origin,
+                                    const Eigen::Vector3d& axis, double scale) {
+    const Eigen::Vector3d x = axis.normalized();
+    const Eigen::Vector3d y = perpendicular(x);
+    const Eigen::Vector3d z = x.cross(y);
+    vtkNew<vtkMatrix4x4> m;
+    for (int r = 0; r < 3; ++r) {
+        m->SetElement(r, 0, x(r) * scale);
+        m->SetElement(r, 1, y(r) * scale);
+        m->SetElement(r, 2, z(r) * scale);
+        m->SetElement(r, 3, origin(r));
+    }
+    vtkNew<vtkTransform> t;
+    t->SetMatrix(m);
+    vtkNew<vtkTransformPolyDataFilter> f;
+    f->SetInputData(in);
+    f->SetTransform(t);
+    f->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(f->GetOutput());
+    return out;
+}
+
+/// An arrow (mm) from `tail` along `dir` of `length`, with a head of fixed size.
+vtkSmartPointer<vtkPolyData> arrowMesh(const Eigen::Vector3d& tail, const Eigen::Vector3d& dir,
+                                       double length, double shaftRadius = 1.1,
+                                       double headLength = 8.0, double headRadius = 3.4) {
+    const double L = std::max(length, 1e-6);
+    const double head = std::min(headLength, 0.6 * L);
+    vtkNew<vtkArrowSource> arrow;
+    arrow->SetTipResolution(24);
+    arrow->SetShaftResolution(16);
+    arrow->SetTipLength(head / L);
+    arrow->SetTipRadius(headRadius / L);
+    arrow->SetShaftRadius(shaftRadius / L);
+    arrow->Update();
+    return placed(arrow->GetOutput(), tail, dir, L);
+}
+
+vtkSmartPointer<vtkPolyData> coneMesh(const Eigen::Vector3d& tip, const Eigen::Vector3d& dir,
+                                      double height, double radius) {
+    vtkNew<vtkConeSource> cone;
+    cone->SetResolution(24);
+    cone->SetHeight(1.0);
+    cone->SetRadius(radius / height);
+    cone->SetCenter(-0.5, 0, 0); // tip at the origin, pointing along +x
+    cone->SetDirection(1, 0, 0);
+    cone->Update();
+    return placed(cone->GetOutput(), tip, dir, height);
+}
+
+vtkSmartPointer<vtkPolyData> boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    vtkNew<vtkCubeSource> cube;
+    cube->SetBounds(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+    cube->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(cube->GetOutput());
+    return out;
+}
+
+/// A tube (mm) along a polyline.
+vtkSmartPointer<vtkPolyData> tubeMesh(const std::vector<Eigen::Vector3d>& line, double radius) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : line)
+        pts->InsertNextPoint(p.x(), p.y(), p.z());
+    vtkNew<vtkCellArray> lines;
+    lines->InsertNextCell(static_cast<int>(line.size()));
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(line.size()); ++i)
+        lines->InsertCellPoint(i);
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    vtkNew<vtkTubeFilter> tube;
+    tube->SetInputData(poly);
+    tube->SetRadius(radius);
+    tube->SetNumberOfSides(12);
+    tube->CappingOn();
+    tube->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(tube->GetOutput());
+    return out;
+}
+
+/// A circle (mm) of `radius` about `axis` through `centre`, from angle a0 to a1 (rad).
+std::vector<Eigen::Vector3d> arc(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                                 double radius, double a0, double a1, int segments = 48) {
+    const Eigen::Vector3d n = axis.normalized();
+    const Eigen::Vector3d u = perpendicular(n);
+    const Eigen::Vector3d v = n.cross(u);
+    std::vector<Eigen::Vector3d> pts;
+    for (int i = 0; i <= segments; ++i) {
+        const double a = a0 + (a1 - a0) * i / segments;
+        pts.push_back(centre + radius * (std::cos(a) * u + std::sin(a) * v));
+    }
+    return pts;
+}
+
+vtkSmartPointer<vtkActor> glyphActor(vtkPolyData* poly, const QColor& c) {
+    auto a = makeActor(poly);
+    setColor(a, c);
+    a->GetProperty()->SetAmbient(0.30);
+    a->GetProperty()->SetSpecular(0.30);
+    return a;
+}
+
+vtkSmartPointer<vtkBillboardTextActor3D> glyphLabel(const QString& text, const Eigen::Vector3d& p,
+                                                    const QColor& c, double dpr) {
+    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    label->SetInput(text.toUtf8().constData());
+    label->SetPosition(p.x(), p.y(), p.z());
+    vtkTextProperty* tp = label->GetTextProperty();
+    tp->SetFontSize(static_cast<int>(std::lround(15 * dpr)));
+    tp->BoldOn();
+    tp->SetColor(c.redF(), c.greenF(), c.blueF());
+    tp->SetBackgroundColor(0.05, 0.06, 0.09);
+    tp->SetBackgroundOpacity(0.6);
+    tp->SetJustificationToCentered();
+    tp->SetVerticalJustificationToCentered();
+    label->PickableOff();
+    return label;
+}
+
+QString magnitudeText(double value, const QString& unit) {
+    const double a = std::abs(value);
+    const int decimals = a >= 10 ? 0 : (a >= 1 ? 1 : 2);
+    return QStringLiteral("%1 %2").arg(QString::number(a, 'f', decimals), unit);
+}
+
+/// Translation-only VTK matrix (mm).
+vtkSmartPointer<vtkMatrix4x4> translationMatrix(const Eigen::Vector3d& d_mm) {
+    auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+    for (int r = 0; r < 3; ++r)
+        m->SetElement(r, 3, d_mm(r));
+    return m;
 }
 
 } // namespace
@@ -228,6 +396,31 @@ SpineView::SpineView(QWidget* parent) : VtkViewWidget(parent) {
 
     buildLegend();
 
+    m_lut = vtkSmartPointer<vtkLookupTable>::New();
+    m_lut->SetHueRange(0.667, 0.0); // blue (no motion) to red (largest)
+    m_lut->SetSaturationRange(0.85, 0.85);
+    m_lut->SetValueRange(0.95, 0.95);
+    m_lut->SetNumberOfTableValues(256);
+    m_lut->SetTableRange(0.0, 1.0);
+    m_lut->Build();
+    m_scalarBar = vtkSmartPointer<vtkScalarBarActor>::New();
+    m_scalarBar->SetLookupTable(m_lut);
+    m_scalarBar->SetTitle(tr("Displacement (mm)").toUtf8().constData());
+    m_scalarBar->SetNumberOfLabels(5);
+    m_scalarBar->SetLabelFormat("%.1f");
+    m_scalarBar->SetMaximumWidthInPixels(90);
+    m_scalarBar->SetPosition(0.88, 0.25);
+    m_scalarBar->SetWidth(0.1);
+    m_scalarBar->SetHeight(0.5);
+    m_scalarBar->UnconstrainedFontSizeOn();
+    m_scalarBar->GetTitleTextProperty()->SetFontSize(14);
+    m_scalarBar->GetTitleTextProperty()->ShadowOn();
+    m_scalarBar->GetLabelTextProperty()->SetFontSize(13);
+    m_scalarBar->GetLabelTextProperty()->ShadowOn();
+    m_scalarBar->SetVisibility(false);
+    m_scalarBar->PickableOff();
+    renderer()->AddActor2D(m_scalarBar);
+
     vtkNew<vtkCallbackCommand> onStart;
     onStart->SetCallback(&SpineView::onRenderStart);
     onStart->SetClientData(this);
@@ -287,10 +480,18 @@ void SpineView::clearScene() {
     for (auto& a : m_labelActors)
         if (a)
             ren->RemoveActor(a);
+    for (auto& a : m_ghostActors)
+        ren->RemoveActor(a);
+    m_ghostActors.clear();
     m_labelActors.clear();
     m_levelActors.clear();
     m_discActors.clear();
     m_landmarkActors.clear();
+    m_discRestPoints.clear();
+    m_discHeightWeights.clear();
+    m_deformedPoses.clear();
+    m_displacement.clear();
+    m_scalarBar->SetVisibility(false);
     m_propToSelection.clear();
     m_picker->InitializePickList();
     m_selection = SpineSelection::none();
@@ -363,7 +564,30 @@ void SpineView::setSpine(const engine::SpineAnatomy& spine, bool keepCamera) {
         m_picker->AddPickList(actor);
         m_propToSelection[actor.Get()] = SpineSelection::disc(static_cast<int>(i));
         m_discActors.push_back(actor);
+
+        // For the deformed display: the rest points and each vertex's height between the lower
+        // endplate of the upper vertebra (weight 1) and the upper endplate of the lower (0).
+        vtkPolyData* poly = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+        m_discRestPoints.emplace_back(poly->GetPoints());
+        std::vector<double> weights(static_cast<std::size_t>(poly->GetNumberOfPoints()), 0.5);
+        if (d.upper >= 0 && d.lower >= 0) {
+            const Eigen::Vector3d top =
+                m_spine.vertebrae[static_cast<std::size_t>(d.upper)].lowerWorld().centre * kMmPerM;
+            const Eigen::Vector3d bottom =
+                m_spine.vertebrae[static_cast<std::size_t>(d.lower)].upperWorld().centre * kMmPerM;
+            const Eigen::Vector3d axis = top - bottom;
+            const double len2 = axis.squaredNorm();
+            for (vtkIdType k = 0; k < poly->GetNumberOfPoints() && len2 > 0; ++k) {
+                double q[3];
+                poly->GetPoint(k, q);
+                const double t = (Eigen::Vector3d(q[0], q[1], q[2]) - bottom).dot(axis) / len2;
+                weights[static_cast<std::size_t>(k)] = std::clamp(t, 0.0, 1.0);
+            }
+        }
+        m_discHeightWeights.push_back(std::move(weights));
     }
+    rebuildConstraintGlyphs();
+    rebuildLoadGlyphs();
     applyColors();
     if (!(keepCamera && hadSpine))
         setStandardView(m_lastView.value_or(StandardView::Anterior));
@@ -375,6 +599,8 @@ void SpineView::applyColors() {
         const bool selected = m_selection == SpineSelection::level(static_cast<int>(i));
         const bool hovered = !selected && m_hover == SpineSelection::level(static_cast<int>(i));
         QColor c = selected ? highlightColor() : regionColor(m_spine.vertebrae[i].region);
+        if (!selected && i < m_displacement.size())
+            c = displacementColor(m_displacement[i]);
         vtkActor* a = m_levelActors[i];
         setColor(a, c);
         a->GetProperty()->SetAmbient(selected ? 0.35 : (hovered ? 0.28 : 0.12));
@@ -477,7 +703,8 @@ void SpineView::updateLabelPositions() {
         const double halfDepth = 0.5 * toMm(v.dims.meanEndplateDepth());
         const double reach = std::abs(sideLocal.z()) * std::max(halfSpan, halfDepth) +
                              std::abs(sideLocal.x()) * halfDepth + kGapMm;
-        const Eigen::Vector3d p = v.X_WV.translation() * kMmPerM + side * reach;
+        const Eigen::Vector3d p =
+            displayedPose(static_cast<int>(i)).translation() * kMmPerM + side * reach;
         vtkRenderer* ren = renderer();
         ren->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
         ren->WorldToDisplay();
@@ -599,6 +826,13 @@ SpineSelection SpineView::pickAt(int displayX, int displayY) {
 void SpineView::onClicked(int displayX, int displayY, Qt::MouseButton button) {
     if (button != Qt::LeftButton)
         return;
+    if (!m_propToLoad.empty() && m_picker->Pick(displayX, displayY, 0.0, renderer()) != 0) {
+        const auto it = m_propToLoad.find(m_picker->GetActor());
+        if (it != m_propToLoad.end()) {
+            emit loadGlyphPicked(it->second);
+            return;
+        }
+    }
     const SpineSelection s = pickAt(displayX, displayY);
     setSelection(s);
     emit picked(s);
@@ -665,6 +899,497 @@ QColor SpineView::actorColor(vtkActor* actor) {
     actor->GetProperty()->GetColor(c);
     return QColor::fromRgbF(static_cast<float>(c[0]), static_cast<float>(c[1]),
                             static_cast<float>(c[2]));
+}
+
+// --- Boundary-condition and load glyphs -------------------------------------------------------
+
+void SpineView::removeGlyphActors(std::vector<std::vector<vtkSmartPointer<vtkProp>>>& actors) {
+    for (auto& group : actors)
+        for (auto& p : group) {
+            renderer()->RemoveViewProp(p);
+            m_propToLoad.erase(p.Get());
+            m_picker->DeletePickList(p);
+        }
+    actors.clear();
+}
+
+void SpineView::setConstraintGlyphs(std::vector<ConstraintGlyph> glyphs) {
+    m_constraintGlyphs = std::move(glyphs);
+    rebuildConstraintGlyphs();
+    requestRender();
+}
+
+void SpineView::rebuildConstraintGlyphs() {
+    removeGlyphActors(m_constraintProps);
+    const int n = static_cast<int>(m_spine.vertebrae.size());
+    for (const ConstraintGlyph& g : m_constraintGlyphs) {
+        std::vector<vtkSmartPointer<vtkProp>> group;
+        if (g.level < 0 || g.level >= n || m_levelActors.empty()) {
+            m_constraintProps.push_back(group);
+            continue;
+        }
+        const engine::Vertebra& v = m_spine.vertebrae[static_cast<std::size_t>(g.level)];
+        // Extent of the level at its initial pose (world, mm).
+        vtkPolyData* mesh = vtkPolyData::SafeDownCast(
+            m_levelActors[static_cast<std::size_t>(g.level)]->GetMapper()->GetInput());
+        double lb[6];
+        mesh->GetBounds(lb);
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+        Eigen::Vector3d hi = -lo;
+        for (int k = 0; k < 8; ++k) {
+            const Eigen::Vector3d corner(lb[(k & 1) ? 1 : 0], lb[(k & 2) ? 3 : 2],
+                                         lb[(k & 4) ? 5 : 4]);
+            const Eigen::Vector3d w = v.X_WV.linear() * corner + v.X_WV.translation() * kMmPerM;
+            lo = lo.cwiseMin(w);
+            hi = hi.cwiseMax(w);
+        }
+        const Eigen::Vector3d c = v.X_WV.translation() * kMmPerM;
+        // The body's own half-depth and half-width, for the stations in front and at the side.
+        const bool isBone =
+            v.region != engine::Region::Pelvis && v.region != engine::Region::Sacrum;
+        const double halfDepth =
+            isBone ? 0.5 * toMm(v.dims.meanEndplateDepth()) : 0.5 * (hi.x() - lo.x());
+        auto add = [&](vtkPolyData* poly, const QColor& col) {
+            auto a = glyphActor(poly, col);
+            a->PickableOff();
+            group.push_back(a);
+        };
+        constexpr double kGap = 4.0;
+        constexpr double kCone = 11.0;
+        constexpr double kConeR = 5.0;
+        constexpr double kRing = 9.0;
+        if (g.fullyFixed()) {
+            // Fixed support: a plate under the level on a hatched block (ground).
+            const double y0 = lo.y() - kGap;
+            const Eigen::Vector3d pLo(lo.x() - 6, y0 - 4, lo.z() - 6);
+            const Eigen::Vector3d pHi(hi.x() + 6, y0, hi.z() + 6);
+            add(boxMesh(pLo, pHi), kSupportColor);
+            const double h = 14.0;
+            const Eigen::Vector3d bLo(pLo.x() + 3, y0 - 4 - h, pLo.z() + 3);
+            const Eigen::Vector3d bHi(pHi.x() - 3, y0 - 4, pHi.z() - 3);
+            add(boxMesh(bLo, bHi), kSupportColor.darker(135));
+            // Hatch: slanted bars on the four sides of the block.
+            vtkNew<vtkAppendPolyData> hatch;
+            const double step = 9.0;
+            for (double z = bLo.z(); z + h <= bHi.z() + 1e-9; z += step)
+                for (double x : {bLo.x() - 0.6, bHi.x() + 0.6})
+                    hatch->AddInputData(tubeMesh(
+                        {Eigen::Vector3d(x, bHi.y(), z), Eigen::Vector3d(x, bLo.y(), z + h)}, 0.8));
+            for (double x = bLo.x(); x + h <= bHi.x() + 1e-9; x += step)
+                for (double z : {bLo.z() - 0.6, bHi.z() + 0.6})
+                    hatch->AddInputData(tubeMesh(
+                        {Eigen::Vector3d(x, bHi.y(), z), Eigen::Vector3d(x + h, bLo.y(), z)}, 0.8));
+            hatch->Update();
+            add(hatch->GetOutput(), kSupportDarkColor);
+        } else {
+            // One station per world axis: X in front of the body, Z on the right, Y in front
+            // and pointing down. A fixed translation: a cone pointing at the bone on a bar
+            // (roller support); a fixed rotation: a ring about that axis at the station.
+            const std::array<Eigen::Vector3d, 3> axes{
+                Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+            const double front = std::max(c.x() + halfDepth, c.x()) + kGap;
+            const std::array<Eigen::Vector3d, 3> tips{
+                Eigen::Vector3d(front, c.y(), c.z()),
+                Eigen::Vector3d(front + kCone + 2 * kConeR, c.y() - 0.5 * kCone, c.z()),
+                Eigen::Vector3d(c.x(), c.y(), hi.z() + kGap)};
+            for (int k = 0; k < 3; ++k) {
+                const Eigen::Vector3d toward = k == 1 ? Eigen::Vector3d(-axes[1]) : -axes[k];
+                // The cone's tip touches the station point; it points along `toward`.
+                const Eigen::Vector3d base = tips[static_cast<std::size_t>(k)] - toward * kCone;
+                if (g.fixed[static_cast<std::size_t>(k)]) {
+                    add(coneMesh(tips[static_cast<std::size_t>(k)], toward, kCone, kConeR),
+                        kSupportColor);
+                    const Eigen::Vector3d side = perpendicular(toward);
+                    const Eigen::Vector3d side2 = toward.cross(side);
+                    const Eigen::Vector3d b0 = base - toward * 1.2;
+                    add(tubeMesh({b0 - side * 8.0 - side2 * 0.0, b0 + side * 8.0}, 1.3),
+                        kSupportDarkColor);
+                    add(tubeMesh({b0 - side2 * 8.0, b0 + side2 * 8.0}, 1.3), kSupportDarkColor);
+                }
+                if (g.fixed[static_cast<std::size_t>(k + 3)]) {
+                    const Eigen::Vector3d mid =
+                        tips[static_cast<std::size_t>(k)] - toward * 0.5 * kCone;
+                    add(tubeMesh(arc(mid, axes[static_cast<std::size_t>(k)], kRing, 0,
+                                     2 * std::numbers::pi),
+                                 1.2),
+                        kSupportDarkColor.lighter(170));
+                }
+            }
+        }
+        for (auto& p : group)
+            renderer()->AddViewProp(p);
+        m_constraintProps.push_back(std::move(group));
+    }
+    applyPoses();
+}
+
+double SpineView::forceArrowLengthMm(double newtons) const {
+    return std::clamp(std::abs(newtons) * m_forceScaleMmPerN, kMinArrowMm, kMaxArrowMm);
+}
+
+void SpineView::setForceScale(double mmPerN) {
+    if (!(mmPerN > 0))
+        return;
+    m_forceScaleMmPerN = mmPerN;
+    rebuildLoadGlyphs();
+    requestRender();
+}
+
+std::optional<Eigen::Vector3d> SpineView::forceTail_W(int index) const {
+    if (index < 0 || index >= static_cast<int>(m_loadGlyphs.size()))
+        return std::nullopt;
+    const LoadGlyph& g = m_loadGlyphs[static_cast<std::size_t>(index)];
+    if (g.kind != LoadGlyph::Kind::Force || g.vector.norm() <= 0)
+        return std::nullopt;
+    // Drawn where the level is drawn (the glyph follows its level's displayed motion).
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    if (g.level >= 0 && g.level < static_cast<int>(m_spine.vertebrae.size())) {
+        const Eigen::Isometry3d X0 = m_spine.vertebrae[static_cast<std::size_t>(g.level)].X_WV;
+        shift = displayedPose(g.level) * (X0.inverse() * g.point_W) - g.point_W;
+    }
+    const double L = forceArrowLengthMm(g.vector.norm()) / kMmPerM;
+    return Eigen::Vector3d(g.point_W + shift - g.vector.normalized() * L);
+}
+
+void SpineView::setLoadGlyphs(std::vector<LoadGlyph> glyphs) {
+    m_loadGlyphs = std::move(glyphs);
+    if (m_dragIndex >= static_cast<int>(m_loadGlyphs.size()))
+        m_dragIndex = -1;
+    rebuildLoadGlyphs();
+    requestRender();
+}
+
+void SpineView::rebuildLoadGlyphs() {
+    removeGlyphActors(m_loadProps);
+    m_loadProps.resize(m_loadGlyphs.size());
+    m_loadLabelBase.assign(m_loadGlyphs.size(), Eigen::Vector3d::Zero());
+    for (int i = 0; i < static_cast<int>(m_loadGlyphs.size()); ++i)
+        rebuildLoadGlyph(i);
+    applyPoses();
+}
+
+void SpineView::rebuildLoadGlyph(int index) {
+    auto& group = m_loadProps[static_cast<std::size_t>(index)];
+    for (auto& p : group) {
+        renderer()->RemoveViewProp(p);
+        m_propToLoad.erase(p.Get());
+        m_picker->DeletePickList(p);
+    }
+    group.clear();
+    const LoadGlyph& g = m_loadGlyphs[static_cast<std::size_t>(index)];
+    const double magnitude = g.vector.norm();
+    if (!(magnitude > 0) || !g.point_W.allFinite())
+        return;
+    const Eigen::Vector3d P = g.point_W * kMmPerM;
+    const Eigen::Vector3d dir = g.vector / magnitude;
+    const double dpr = devicePixelRatioF();
+    const bool force = g.kind == LoadGlyph::Kind::Force;
+    const QColor col = g.selected ? kSelectedLoadColor : (force ? kForceColor : kMomentColor);
+    auto addPickable = [&](vtkPolyData* poly) {
+        auto a = glyphActor(poly, col);
+        m_picker->AddPickList(a);
+        m_propToLoad[a.Get()] = index;
+        group.push_back(a);
+    };
+    if (force) {
+        const double L = forceArrowLengthMm(magnitude);
+        const Eigen::Vector3d tail = P - dir * L;
+        addPickable(arrowMesh(tail, dir, L));
+        if (g.selected) {
+            // The drag handle at the tail.
+            vtkNew<vtkSphereSource> s;
+            s->SetCenter(tail.x(), tail.y(), tail.z());
+            s->SetRadius(3.0);
+            s->SetThetaResolution(18);
+            s->SetPhiResolution(12);
+            s->Update();
+            addPickable(s->GetOutput());
+        }
+        const Eigen::Vector3d labelAt = tail - dir * 8.0;
+        m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
+        group.push_back(glyphLabel(magnitudeText(magnitude, tr("N")), labelAt, col, dpr));
+    } else {
+        // Curved arrow (right-hand sense about the moment vector) and a double-headed axis.
+        constexpr double kR = 13.0;
+        const double a1 = 1.5 * std::numbers::pi;
+        addPickable(tubeMesh(arc(P, dir, kR, 0.0, a1 - 0.35), 1.1));
+        const std::vector<Eigen::Vector3d> end = arc(P, dir, kR, a1 - 0.35, a1, 1);
+        const Eigen::Vector3d tangent = (end[1] - end[0]).normalized();
+        addPickable(coneMesh(end[1], tangent, 7.0, 3.2));
+        const double axisLen = 2.2 * kR;
+        const Eigen::Vector3d a0 = P - dir * 0.4 * kR;
+        addPickable(arrowMesh(a0, dir, axisLen, 0.8, 6.0, 2.6));
+        addPickable(coneMesh(a0 + dir * (axisLen - 5.0), dir, 6.0, 2.6));
+        const Eigen::Vector3d labelAt = P + dir * (axisLen + 4.0);
+        m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
+        group.push_back(glyphLabel(magnitudeText(magnitude, tr("N·m")), labelAt, col, dpr));
+    }
+    for (auto& p : group)
+        renderer()->AddViewProp(p);
+}
+
+std::vector<vtkActor*> SpineView::constraintGlyphActors(int index) const {
+    std::vector<vtkActor*> out;
+    if (index < 0 || index >= static_cast<int>(m_constraintProps.size()))
+        return out;
+    for (const auto& p : m_constraintProps[static_cast<std::size_t>(index)])
+        if (auto* a = vtkActor::SafeDownCast(p))
+            out.push_back(a);
+    return out;
+}
+
+std::vector<vtkProp*> SpineView::loadGlyphProps(int index) const {
+    std::vector<vtkProp*> out;
+    if (index < 0 || index >= static_cast<int>(m_loadProps.size()))
+        return out;
+    for (const auto& p : m_loadProps[static_cast<std::size_t>(index)])
+        out.push_back(p);
+    return out;
+}
+
+Eigen::Vector3d SpineView::dragPoint(const QPointF& widgetPos) const {
+    // The mouse ray meets the plane through the tail at the press, normal to the view direction.
+    const QPoint d = toDisplay(widgetPos);
+    vtkRenderer* ren = renderer();
+    double w0[4];
+    double w1[4];
+    ren->SetDisplayPoint(d.x(), d.y(), 0.0);
+    ren->DisplayToWorld();
+    ren->GetWorldPoint(w0);
+    ren->SetDisplayPoint(d.x(), d.y(), 1.0);
+    ren->DisplayToWorld();
+    ren->GetWorldPoint(w1);
+    const Eigen::Vector3d p0 = Eigen::Vector3d(w0[0], w0[1], w0[2]) / w0[3];
+    const Eigen::Vector3d p1 = Eigen::Vector3d(w1[0], w1[1], w1[2]) / w1[3];
+    double dop[3];
+    ren->GetActiveCamera()->GetDirectionOfProjection(dop);
+    const Eigen::Vector3d n(dop[0], dop[1], dop[2]);
+    const Eigen::Vector3d ray = p1 - p0;
+    const double den = ray.dot(n);
+    if (std::abs(den) < 1e-12)
+        return m_dragPlanePoint;
+    const double t = (m_dragPlanePoint - p0).dot(n) / den;
+    return p0 + t * ray;
+}
+
+void SpineView::mousePressEvent(QMouseEvent* event) {
+    if (isRenderingReady() && event->button() == Qt::LeftButton &&
+        !(event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier))) {
+        for (int i = 0; i < static_cast<int>(m_loadGlyphs.size()); ++i) {
+            if (!m_loadGlyphs[static_cast<std::size_t>(i)].selected)
+                continue;
+            const std::optional<Eigen::Vector3d> tail = forceTail_W(i);
+            if (!tail)
+                continue;
+            const QPointF screen = projectToWidget(*tail);
+            if (QLineF(screen, event->position()).length() > kDragHandlePx)
+                continue;
+            m_dragIndex = i;
+            m_dragPlanePoint = *tail * kMmPerM;
+            m_dragOffset = m_dragPlanePoint - dragPoint(event->position());
+            event->accept();
+            return;
+        }
+    }
+    VtkViewWidget::mousePressEvent(event);
+}
+
+void SpineView::mouseMoveEvent(QMouseEvent* event) {
+    if (m_dragIndex < 0) {
+        VtkViewWidget::mouseMoveEvent(event);
+        return;
+    }
+    LoadGlyph& g = m_loadGlyphs[static_cast<std::size_t>(m_dragIndex)];
+    const std::optional<Eigen::Vector3d> oldTail = forceTail_W(m_dragIndex);
+    const Eigen::Vector3d tip =
+        oldTail ? Eigen::Vector3d(*oldTail * kMmPerM +
+                                  g.vector.normalized() * forceArrowLengthMm(g.vector.norm()))
+                : Eigen::Vector3d(g.point_W * kMmPerM);
+    const Eigen::Vector3d tail = dragPoint(event->position()) + m_dragOffset;
+    const Eigen::Vector3d arrow = tip - tail; // mm
+    if (arrow.norm() > 1e-6) {
+        g.vector = arrow / m_forceScaleMmPerN;
+        rebuildLoadGlyph(m_dragIndex);
+        applyPoses();
+        emit loadGlyphDragged(m_dragIndex, g.vector, false);
+    }
+    event->accept();
+    update();
+}
+
+void SpineView::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_dragIndex < 0 || event->button() != Qt::LeftButton) {
+        VtkViewWidget::mouseReleaseEvent(event);
+        return;
+    }
+    const int index = m_dragIndex;
+    m_dragIndex = -1;
+    event->accept();
+    emit loadGlyphDragged(index, m_loadGlyphs[static_cast<std::size_t>(index)].vector, true);
+    update();
+}
+
+// --- Deformed results -------------------------------------------------------------------------
+
+Eigen::Isometry3d SpineView::displayedPose(int level) const {
+    if (level < 0 || level >= static_cast<int>(m_spine.vertebrae.size()))
+        return Eigen::Isometry3d::Identity();
+    const Eigen::Isometry3d& X0 = m_spine.vertebrae[static_cast<std::size_t>(level)].X_WV;
+    if (m_deformedPoses.size() != m_spine.vertebrae.size())
+        return X0;
+    return magnifiedPose(X0, m_deformedPoses[static_cast<std::size_t>(level)], m_deformScale);
+}
+
+void SpineView::setDeformedPoses(const std::vector<Eigen::Isometry3d>& X_WV, double scale,
+                                 bool showGhost) {
+    m_deformedPoses =
+        X_WV.size() == m_spine.vertebrae.size() ? X_WV : std::vector<Eigen::Isometry3d>{};
+    m_deformScale = std::isfinite(scale) ? scale : 1.0;
+    m_ghostVisible = showGhost && !m_deformedPoses.empty();
+    applyPoses();
+    rebuildGhost();
+    requestRender();
+}
+
+void SpineView::applyPoses() {
+    const std::size_t n = std::min(m_levelActors.size(), m_spine.vertebrae.size());
+    std::vector<Eigen::Isometry3d> motion(n, Eigen::Isometry3d::Identity()); // X' X0^-1 (m)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Isometry3d X = displayedPose(static_cast<int>(i));
+        m_levelActors[i]->SetUserMatrix(toVtkMatrix(X));
+        motion[i] = X * m_spine.vertebrae[i].X_WV.inverse();
+        const auto relative = toVtkMatrix(motion[i]);
+        for (std::size_t k = 0; k < 5; ++k) {
+            const std::size_t a = 5 * i + k;
+            if (a < m_landmarkActors.size())
+                m_landmarkActors[a]->SetUserMatrix(isDeformed() ? relative.Get() : nullptr);
+        }
+    }
+    // Discs: each vertex blends the motions of the vertebrae above and below by its height.
+    for (std::size_t i = 0; i < m_discActors.size() && i < m_discRestPoints.size(); ++i) {
+        vtkPolyData* poly = vtkPolyData::SafeDownCast(m_discActors[i]->GetMapper()->GetInput());
+        vtkPoints* rest = m_discRestPoints[i];
+        const engine::Disc& d = m_spine.discs[i];
+        if (!isDeformed() || d.upper < 0 || d.lower < 0 || static_cast<std::size_t>(d.upper) >= n ||
+            static_cast<std::size_t>(d.lower) >= n) {
+            if (poly->GetPoints() != rest) {
+                poly->SetPoints(rest);
+                poly->Modified();
+            }
+            continue;
+        }
+        const Eigen::Isometry3d& up = motion[static_cast<std::size_t>(d.upper)];
+        const Eigen::Isometry3d& lo = motion[static_cast<std::size_t>(d.lower)];
+        vtkNew<vtkPoints> moved;
+        moved->SetDataTypeToDouble();
+        moved->SetNumberOfPoints(rest->GetNumberOfPoints());
+        const auto& w = m_discHeightWeights[i];
+        for (vtkIdType k = 0; k < rest->GetNumberOfPoints(); ++k) {
+            double q[3];
+            rest->GetPoint(k, q);
+            const Eigen::Vector3d p = Eigen::Vector3d(q[0], q[1], q[2]) / kMmPerM;
+            const double t = w[static_cast<std::size_t>(k)];
+            const Eigen::Vector3d m = ((1.0 - t) * (lo * p) + t * (up * p)) * kMmPerM;
+            moved->SetPoint(k, m.x(), m.y(), m.z());
+        }
+        poly->SetPoints(moved);
+        poly->Modified();
+    }
+    // Glyphs follow the displayed motion of their level (translation only: supports and world
+    // loads keep their directions).
+    auto shiftOf = [&](int level, const Eigen::Vector3d& p_W) {
+        if (level < 0 || static_cast<std::size_t>(level) >= n || !isDeformed())
+            return Eigen::Vector3d(Eigen::Vector3d::Zero());
+        return Eigen::Vector3d((motion[static_cast<std::size_t>(level)] * p_W - p_W) * kMmPerM);
+    };
+    auto shiftGroup = [](std::vector<vtkSmartPointer<vtkProp>>& group, const Eigen::Vector3d& d,
+                         bool shifted, const Eigen::Vector3d* labelBase) {
+        for (auto& p : group) {
+            if (auto* a = vtkActor::SafeDownCast(p)) {
+                a->SetUserMatrix(shifted ? translationMatrix(d).Get() : nullptr);
+            } else if (auto* t = vtkBillboardTextActor3D::SafeDownCast(p); t && labelBase) {
+                const Eigen::Vector3d q = *labelBase + (shifted ? d : Eigen::Vector3d::Zero());
+                t->SetPosition(q.x(), q.y(), q.z());
+            }
+        }
+    };
+    for (std::size_t i = 0; i < m_constraintProps.size() && i < m_constraintGlyphs.size(); ++i) {
+        const int level = m_constraintGlyphs[i].level;
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        if (level >= 0 && static_cast<std::size_t>(level) < n)
+            c = m_spine.vertebrae[static_cast<std::size_t>(level)].X_WV.translation();
+        shiftGroup(m_constraintProps[i], shiftOf(level, c), isDeformed(), nullptr);
+    }
+    for (std::size_t i = 0; i < m_loadProps.size() && i < m_loadGlyphs.size(); ++i)
+        shiftGroup(m_loadProps[i], shiftOf(m_loadGlyphs[i].level, m_loadGlyphs[i].point_W),
+                   isDeformed(), i < m_loadLabelBase.size() ? &m_loadLabelBase[i] : nullptr);
+}
+
+void SpineView::rebuildGhost() {
+    vtkRenderer* ren = renderer();
+    for (auto& a : m_ghostActors)
+        ren->RemoveActor(a);
+    m_ghostActors.clear();
+    if (!m_ghostVisible)
+        return;
+    auto ghostOf = [](vtkPolyData* poly) {
+        auto a = makeActor(poly);
+        setColor(a, kGhostColor);
+        vtkProperty* p = a->GetProperty();
+        p->SetOpacity(kGhostOpacity);
+        p->SetSpecular(0.0);
+        p->SetAmbient(0.25);
+        a->PickableOff();
+        return a;
+    };
+    for (std::size_t i = 0; i < m_levelActors.size(); ++i) {
+        auto a = ghostOf(vtkPolyData::SafeDownCast(m_levelActors[i]->GetMapper()->GetInput()));
+        a->SetUserMatrix(toVtkMatrix(m_spine.vertebrae[i].X_WV));
+        ren->AddActor(a);
+        m_ghostActors.push_back(a);
+    }
+    for (std::size_t i = 0; i < m_discActors.size() && i < m_discRestPoints.size(); ++i) {
+        if (!m_discActors[i]->GetVisibility())
+            continue;
+        vtkNew<vtkPolyData> rest;
+        rest->ShallowCopy(m_discActors[i]->GetMapper()->GetInput());
+        rest->SetPoints(m_discRestPoints[i]);
+        auto a = ghostOf(rest);
+        ren->AddActor(a);
+        m_ghostActors.push_back(a);
+    }
+}
+
+std::vector<vtkActor*> SpineView::ghostActors() const {
+    std::vector<vtkActor*> out;
+    for (const auto& a : m_ghostActors)
+        out.push_back(a);
+    return out;
+}
+
+vtkScalarBarActor* SpineView::scalarBar() const {
+    return m_scalarBar;
+}
+
+QColor SpineView::displacementColor(double value_m) const {
+    double rgb[3];
+    m_lut->GetColor(toMm(value_m), rgb);
+    return QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+                            static_cast<float>(rgb[2]));
+}
+
+void SpineView::setColourByDisplacement(const std::vector<double>& perLevel_m) {
+    m_displacement = perLevel_m;
+    double top = 0;
+    for (double v : m_displacement)
+        if (std::isfinite(v))
+            top = std::max(top, toMm(v));
+    m_lut->SetTableRange(0.0, top > 0 ? top : 1.0);
+    m_lut->Build();
+    m_scalarBar->SetLabelFormat(top >= 10 ? "%.0f" : (top >= 1 ? "%.1f" : "%.2f"));
+    m_scalarBar->SetVisibility(!m_displacement.empty());
+    applyColors();
+    requestRender();
 }
 
 } // namespace spine::widgets

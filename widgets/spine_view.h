@@ -10,9 +10,11 @@
 #include <QString>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -22,7 +24,10 @@ class vtkActor2D;
 class vtkObject;
 class vtkCellPicker;
 class vtkOrientationMarkerWidget;
+class vtkPoints;
 class vtkProp;
+class vtkScalarBarActor;
+class vtkLookupTable;
 class vtkTextActor;
 
 namespace spine::widgets {
@@ -47,6 +52,30 @@ struct SpineSelection {
     static SpineSelection level(int i) { return {Kind::Level, i}; }
     static SpineSelection disc(int i) { return {Kind::Disc, i}; }
     bool operator==(const SpineSelection&) const = default;
+};
+
+/// A boundary condition drawn on a level: which of its six DOFs (x, y, z, rx, ry, rz in world
+/// axes) are fixed.
+struct ConstraintGlyph {
+    int level = -1; ///< index into SpineAnatomy::vertebrae
+    std::array<bool, 6> fixed{};
+    bool fullyFixed() const {
+        for (bool f : fixed)
+            if (!f)
+                return false;
+        return true;
+    }
+};
+
+/// A load drawn on a level: a force (arrow ending at the application point) or a moment (curved
+/// arrow about its axis).
+struct LoadGlyph {
+    enum class Kind { Force, Moment };
+    Kind kind = Kind::Force;
+    int level = -1;                                    ///< index into SpineAnatomy::vertebrae
+    Eigen::Vector3d point_W = Eigen::Vector3d::Zero(); ///< m, application point (world)
+    Eigen::Vector3d vector = Eigen::Vector3d::Zero();  ///< N or N m (world)
+    bool selected = false; ///< drawn highlighted; a selected force can be dragged by its tail
 };
 
 /// Renders a SpineAnatomy: every level's surface mesh in its frame V posed by X_WV, the discs
@@ -105,13 +134,75 @@ public:
     vtkActor* discActor(int disc) const;
     static QColor actorColor(vtkActor* actor);
 
+    // --- Boundary conditions and loads (off until set; drawn at the initial configuration) ---
+
+    /// Replaces the constraint glyphs: a cone with a bar (roller support) per fixed translation
+    /// axis, a ring per fixed rotation, a hatched ground plate under a fully fixed level.
+    void setConstraintGlyphs(std::vector<ConstraintGlyph> glyphs);
+    const std::vector<ConstraintGlyph>& constraintGlyphs() const { return m_constraintGlyphs; }
+    /// Replaces the load glyphs. Force arrows end at their point and are forceScaleMmPerN() long
+    /// (clamped to [kMinArrowMm, kMaxArrowMm]) with the magnitude as a label ("40 N"); moments
+    /// are a curved arrow (right-hand sense) with a double-headed axis arrow and a label ("5 N·m").
+    void setLoadGlyphs(std::vector<LoadGlyph> glyphs);
+    const std::vector<LoadGlyph>& loadGlyphs() const { return m_loadGlyphs; }
+    /// Arrow length per newton (mm/N, default 1) and the drawn length of a force (mm).
+    void setForceScale(double mmPerN);
+    double forceScaleMmPerN() const { return m_forceScaleMmPerN; }
+    double forceArrowLengthMm(double newtons) const;
+    static constexpr double kMinArrowMm = 12.0;
+    static constexpr double kMaxArrowMm = 200.0;
+    /// World position (m) of the tail of force glyph `index` as drawn (its drag handle).
+    std::optional<Eigen::Vector3d> forceTail_W(int index) const;
+
+    /// For tests and tools: the actors drawing constraint glyph `index` / load glyph `index`.
+    std::vector<vtkActor*> constraintGlyphActors(int index) const;
+    std::vector<vtkProp*> loadGlyphProps(int index) const;
+
+    // --- Results ---
+
+    /// Shows the spine deformed: X_WV per level (m, world; empty = undeformed), magnified
+    /// (origin X0 + scale (X - X0), rotation exp(scale log(R R0^T)) R0), discs re-drawn between
+    /// the moved bodies (each disc vertex blends the motions of its upper and lower vertebrae by
+    /// its height), and the initial spine as a translucent grey ghost if showGhost.
+    void setDeformedPoses(const std::vector<Eigen::Isometry3d>& X_WV, double scale, bool showGhost);
+    bool isDeformed() const { return !m_deformedPoses.empty(); }
+    /// The pose a level is drawn at (m), after magnification.
+    Eigen::Isometry3d displayedPose(int level) const;
+    /// Colours the levels by a value per level (m, e.g. |translation|; empty = off) on a colour
+    /// map from 0 to the largest value, with a scalar bar in mm.
+    void setColourByDisplacement(const std::vector<double>& perLevel_m);
+    bool colouredByDisplacement() const { return !m_displacement.empty(); }
+    /// For tests: the ghost actors (levels then discs; empty when no ghost) and the scalar bar.
+    std::vector<vtkActor*> ghostActors() const;
+    vtkScalarBarActor* scalarBar() const;
+    /// The colour map of setColourByDisplacement() at a value (m).
+    QColor displacementColor(double value_m) const;
+
 signals:
     /// The user clicked a level or disc (or empty space: Kind::None).
     void picked(spine::widgets::SpineSelection selection);
     /// The mouse is over a level or disc (Kind::None: over nothing).
     void hoveredOver(spine::widgets::SpineSelection selection);
+    /// The user clicked a load glyph.
+    void loadGlyphPicked(int index);
+    /// The user drags the tail of the selected force arrow: the force that the arrow now shows
+    /// (N, world; same scale as drawn, the component along the view direction kept);
+    /// finished on release of the mouse button.
+    void loadGlyphDragged(int index, Eigen::Vector3d newVector, bool finished);
+
+protected:
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
+    void rebuildConstraintGlyphs();
+    void rebuildLoadGlyphs();
+    void rebuildLoadGlyph(int index);
+    void removeGlyphActors(std::vector<std::vector<vtkSmartPointer<vtkProp>>>& actors);
+    void applyPoses();
+    void rebuildGhost();
+    Eigen::Vector3d dragPoint(const QPointF& widgetPos) const;
     void clearScene();
     void buildLegend();
     void applyColors();
@@ -137,6 +228,27 @@ private:
     bool m_landmarksVisible = false;
     bool m_discsVisible = true;
     bool m_labelsVisible = true;
+
+    std::vector<ConstraintGlyph> m_constraintGlyphs;
+    std::vector<LoadGlyph> m_loadGlyphs;
+    std::vector<std::vector<vtkSmartPointer<vtkProp>>> m_constraintProps; ///< per glyph
+    std::vector<std::vector<vtkSmartPointer<vtkProp>>> m_loadProps;       ///< per glyph
+    std::vector<Eigen::Vector3d> m_loadLabelBase; ///< per load glyph, mm (initial configuration)
+    std::unordered_map<vtkProp*, int> m_propToLoad;
+    double m_forceScaleMmPerN = 1.0;
+    int m_dragIndex = -1;
+    Eigen::Vector3d m_dragPlanePoint = Eigen::Vector3d::Zero(); ///< mm, the tail at the press
+    Eigen::Vector3d m_dragOffset = Eigen::Vector3d::Zero();     ///< mm, tail - mouse at the press
+
+    std::vector<Eigen::Isometry3d> m_deformedPoses; ///< per level, as given (m)
+    double m_deformScale = 1.0;
+    bool m_ghostVisible = false;
+    std::vector<vtkSmartPointer<vtkPoints>> m_discRestPoints; ///< per disc, mm (world)
+    std::vector<std::vector<double>> m_discHeightWeights;     ///< per disc vertex: 1 upper, 0 lower
+    std::vector<vtkSmartPointer<vtkActor>> m_ghostActors;
+    std::vector<double> m_displacement; ///< per level, m (empty: off)
+    vtkSmartPointer<vtkLookupTable> m_lut;
+    vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
 };
 
 } // namespace spine::widgets

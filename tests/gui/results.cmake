@@ -1,0 +1,22 @@
+# Results view and panel (issue 4): deformed spine, ghost, colour by displacement, constraint and
+# load glyphs with arrow dragging, results tables, plots and their export. Under Xvfb.
+find_package(Qt6 REQUIRED COMPONENTS Svg)
+add_executable(spinelab_results_tests test_results_gui.cpp)
+set_target_properties(spinelab_results_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(spinelab_results_tests PRIVATE spine::widgets Qt6::Test Qt6::Svg)
+target_compile_definitions(spinelab_results_tests PRIVATE
+    SPINELAB_CASES_DIR="${PROJECT_SOURCE_DIR}/resources/cases"
+    SPINELAB_SCREENS_DIR="${PROJECT_BINARY_DIR}/screens")
+spinelab_target_defaults(spinelab_results_tests)
+foreach(_case
+        deformedPosesPureTranslationAndRotation magnifiedPoseScalesMotion
+        tablesEqualEngineResults solveFailureShowsEngineMessage translationPlotOnePointPerFrame
+        discForcePlotAtCurrentFrame csvExportReadsBackAndRefusesOverwrite plotExportPngAndSvg
+        displayOptionsSignal overlaysOffByDefault deformedViewMovesLevelsAndGhost
+        colourByDisplacementAndScalarBar constraintAndLoadGlyphs loadArrowDragEmitsVector
+        loadArrowClickEmitsPicked screenshots)
+    add_test(NAME gui.results.${_case}
+        COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_results_tests> ${_case})
+    set_tests_properties(gui.results.${_case} PROPERTIES TIMEOUT 240 LABELS gui
+        RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()

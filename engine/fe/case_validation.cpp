@@ -189,10 +189,25 @@ void checkRigidModes(const SpineFeModel& m, const std::map<std::string, LevelDof
         }
         const double w2 = wm.squaredNorm();
         const Vector3d p = c + wm.cross(t) / w2; // a point on the axis
-        const Vector3d dir = wm.normalized();
+        Vector3d dir = wm.normalized();
+        for (int k = 0; k < 3; ++k) {
+            if (std::abs(dir(k)) < 1e-9) {
+                dir(k) = 0; // print clean directions
+            }
+        }
+        dir.normalize();
         const double pitch = wm.dot(t) / w2; // m per rad along the axis
+        // With a free translation across the axis the axis can be anywhere: no location.
+        bool located = true;
+        for (int k = 0; k < 3; ++k) {
+            if (freeTranslation[static_cast<std::size_t>(k)] &&
+                (Vector3d::Unit(k) - dir(k) * dir).norm() > 1e-9) {
+                located = false;
+            }
+        }
         std::size_t nearest = 0;
         double best = 1e300;
+        std::string onAxis;
         for (std::size_t b = 0; b < centres.size(); ++b) {
             const Vector3d q = centres[b] - p;
             const double dist = (q - q.dot(dir) * dir).norm();
@@ -201,7 +216,13 @@ void checkRigidModes(const SpineFeModel& m, const std::map<std::string, LevelDof
                 nearest = b;
             }
         }
-        const std::string& near = m.bodies[nearest].name;
+        for (std::size_t b = 0; b < centres.size(); ++b) {
+            const Vector3d q = centres[b] - p;
+            if (b != nearest && (q - q.dot(dir) * dir).norm() < 2e-3) {
+                onAxis += (onAxis.empty() ? "" : ", ") + m.bodies[b].name;
+            }
+        }
+        const std::string near = located ? m.bodies[nearest].name : std::string();
         int axis = -1;
         for (int k = 0; k < 3; ++k) {
             if (std::abs(dir(k)) > 1.0 - 1e-9) {
@@ -214,37 +235,40 @@ void checkRigidModes(const SpineFeModel& m, const std::map<std::string, LevelDof
         std::string what = "under-constrained: the spine can rotate freely about ";
         what += axis >= 0 ? std::string(kRotationWords[axis])
                           : fmt("the axis along (%.3g, %.3g, %.3g)", dir.x(), dir.y(), dir.z());
-        if (best < 2e-3) {
-            what += " through " + near;
+        if (!located) {
+            what += " (anywhere: it can also translate freely)";
+        } else if (best < 2e-3) {
+            what += " through " + near + (onAxis.empty() ? "" : " (and " + onAxis + ")");
         } else {
             const Vector3d pm = kToMm * p;
             what += fmt(" through (%.1f, %.1f, %.1f) mm", pm.x(), pm.y(), pm.z()) +
                     " (nearest vertebra " + near + ", " +
                     std::to_string(static_cast<int>(std::lround(best * kToMm))) + " mm away)";
         }
-        if (std::abs(pitch) > 1e-9) {
+        if (located && std::abs(pitch) > 1e-9) {
             what += fmt(" combined with %.3g mm per degree along the axis", pitch * kToMm / kToDeg,
                         0, 0);
         }
-        // The translation DOF that stops this rotation best: the largest velocity component.
-        std::size_t bestBody = 0;
-        int bestDof = 0;
-        double bestVel = -1;
-        for (std::size_t b = 0; b < centres.size(); ++b) {
-            const Vector3d v = t + wm.cross(centres[b] - c);
-            for (int k = 0; k < 3; ++k) {
-                if (std::abs(v(k)) > bestVel + 1e-12) {
-                    bestVel = std::abs(v(k));
-                    bestBody = b;
-                    bestDof = k;
+        what += std::string(": fix ") + caseDofName(rotDof) + " of a vertebra";
+        if (located) {
+            // The translation DOF that stops this rotation best: the largest velocity component.
+            std::size_t bestBody = 0;
+            int bestDof = 0;
+            double bestVel = -1;
+            for (std::size_t b = 0; b < centres.size(); ++b) {
+                const Vector3d v = t + wm.cross(centres[b] - c);
+                for (int k = 0; k < 3; ++k) {
+                    if (std::abs(v(k)) > bestVel + 1e-12) {
+                        bestVel = std::abs(v(k));
+                        bestBody = b;
+                        bestDof = k;
+                    }
                 }
             }
+            what += std::string(", or ") + caseDofName(bestDof) +
+                    " of a vertebra away from that axis (e.g. " + m.bodies[bestBody].name + " " +
+                    caseDofName(bestDof) + ")";
         }
-        what += std::string(": fix ") +
-                (axis >= 0 ? std::string(caseDofName(rotDof)) + " of a vertebra"
-                           : std::string("the rotations of a vertebra")) +
-                ", or " + caseDofName(bestDof) + " of a vertebra away from that axis (e.g. " +
-                m.bodies[bestBody].name + " " + caseDofName(bestDof) + ")";
         out.add(Severity::Error, near, rotDof, "boundary_conditions", what);
     }
 }
@@ -411,14 +435,15 @@ std::string formatProblems(const std::vector<CaseProblem>& problems) {
     std::string s;
     for (const CaseProblem& p : problems) {
         s += p.severity == Severity::Error ? "error: " : "warning: ";
+        s += p.field;
         if (!p.level.empty() || p.dof >= 0) {
-            s += p.level;
+            s += " [" + p.level;
             if (p.dof >= 0) {
                 s += (p.level.empty() ? "" : " ") + std::string(caseDofName(p.dof));
             }
-            s += ": ";
+            s += "]";
         }
-        s += p.field + ": " + p.message + "\n";
+        s += ": " + p.message + "\n";
     }
     return s;
 }

@@ -33,7 +33,7 @@ std::vector<CaseProblem> validateCase(const SpineCase& c);
 /// True if any problem is an error.
 bool hasErrors(const std::vector<CaseProblem>& problems);
 
-/// One line per problem: "error: T1 rx: boundary_conditions[0].values: ..." (for the CLI).
+/// One line per problem: "error: boundary_conditions[0].values [T1 rx]: ..." (for the CLI).
 std::string formatProblems(const std::vector<CaseProblem>& problems);
 
 } // namespace spine::engine

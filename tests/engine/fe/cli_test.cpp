@@ -58,6 +58,10 @@ TEST(CliSolve, ShippedCaseWritesResultsEqualToTheInProcessSolve) {
         << err;
     ASSERT_TRUE(std::filesystem::exists(dir / "t1_40N_pa.csv"));
     ASSERT_TRUE(std::filesystem::exists(dir / "t1_40N_pa.json"));
+    for (const char* extra :
+         {"t1_40N_pa_discs.csv", "t1_40N_pa_reactions.csv", "t1_40N_pa_sweep.csv"}) {
+        EXPECT_TRUE(std::filesystem::exists(dir / extra)) << extra;
+    }
     const std::string table = readText(dir / "stdout.txt");
     EXPECT_NE(table.find("T12"), std::string::npos) << table;
 

@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <string>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -198,6 +200,44 @@ TEST(SpineCase, ExportedModelJsonReproducesTheSolution) {
     ASSERT_TRUE(FeStaticSolver::solve(*rebuilt, b, wb, 1.0).ok());
     const auto t1 = static_cast<std::size_t>(spine.nodeOf("T1"));
     EXPECT_NEAR((a.u[t1] - b.u[t1]).norm(), 0.0, 1e-6 * a.u[t1].norm());
+}
+
+} // namespace
+} // namespace spine::engine
+
+namespace spine::engine {
+namespace {
+
+// A case written by caseToJson and read back from a file solves to exactly the same numbers as
+// the case in memory (values with no exact mm text go through the "_si" keys).
+TEST(SpineCase, WrittenCaseFileSolvesExactlyAsTheCaseInMemory) {
+    SpineCase c = loadSpineCase(casesDir() / "prone_t12_press.json");
+    c.model.elementsPerDisc = 4;
+    c.loadSteps = 3;
+    c.loads[0].offset = Eigen::Vector3d(0.0018824790008318579, 0.0, -0.00123);
+    CaseConstraint k;
+    k.level = "L3";
+    k.fixed[2] = true;
+    k.value[2] = 0.0003;
+    c.constraints.push_back(k);
+    c.gravity = Eigen::Vector3d(0, -9.81, 0);
+    renumberCaseFields(c);
+    const std::string text = caseToJson(c);
+    EXPECT_NE(text.find("\"offset_mm_si\""), std::string::npos) << text;
+    const auto file = std::filesystem::temp_directory_path() /
+                      ("spinelab_case_written_" + std::to_string(::getpid()) + ".json");
+    std::ofstream(file, std::ios::binary) << text;
+    const SpineCase back = loadSpineCase(file);
+    std::filesystem::remove(file);
+    EXPECT_TRUE(caseDifferences(c, back, true).empty());
+    const CaseOutcome a = solveSpineCase(c);
+    const CaseOutcome b = solveSpineCase(back);
+    ASSERT_TRUE(a.report.ok()) << a.report.message;
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    for (std::size_t v = 0; v < a.frames.back().results.vertebrae.size(); ++v) {
+        EXPECT_EQ(a.frames.back().results.vertebrae[v].translation,
+                  b.frames.back().results.vertebrae[v].translation);
+    }
 }
 
 } // namespace

@@ -32,10 +32,11 @@ ClinicalMeasuresView::ClinicalMeasuresView(QWidget* parent) : QTreeWidget(parent
     setSelectionMode(QAbstractItemView::NoSelection);
 }
 
-void ClinicalMeasuresView::setSpine(const engine::SpineAnatomy& spine) {
+void ClinicalMeasuresView::setSpine(const engine::SpineAnatomy& spine,
+                                    const engine::BendingCobbs& bending) {
     clear();
     try {
-        m_measures = engine::measureClinical(spine);
+        m_measures = engine::measureClinical(spine, bending);
     } catch (const std::exception& e) {
         auto* item = new QTreeWidgetItem(
             this, {tr("Measures unavailable"), QString::fromLocal8Bit(e.what())});

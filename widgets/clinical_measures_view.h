@@ -15,8 +15,8 @@ class ClinicalMeasuresView : public QTreeWidget {
 public:
     explicit ClinicalMeasuresView(QWidget* parent = nullptr);
 
-    /// Measures `spine` and shows the result.
-    void setSpine(const engine::SpineAnatomy& spine);
+    /// Measures `spine` (with the side-bending Cobb angles, when known) and shows the result.
+    void setSpine(const engine::SpineAnatomy& spine, const engine::BendingCobbs& bending = {});
     const engine::ClinicalMeasures& measures() const { return m_measures; }
     /// The value text of a row by its (translated) label; empty if absent.
     QString valueOf(const QString& label) const;

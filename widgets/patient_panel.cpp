@@ -1,5 +1,6 @@
 #include "widgets/patient_panel.h"
 
+#include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/subject_scaling.h"
 #include "engine/anatomy/template_data.h"
 #include "widgets/clinical_measures_view.h"
@@ -40,7 +41,139 @@ QString sexName(engine::Sex s) {
     return s == engine::Sex::Male ? PatientPanel::tr("male") : PatientPanel::tr("female");
 }
 
+/// The measure key and end vertebrae (in sagittal_normal_ranges.csv) of each sagittal field.
+struct FieldRange {
+    const char* measure;
+    const char* definition;
+};
+constexpr FieldRange kFieldRanges[PatientPanel::kSagittalFieldCount] = {
+    {"cervical_lordosis", "C2-C7"},
+    {"thoracic_kyphosis", "T1-T12"},
+    {"lumbar_lordosis", "T12-S1"},
+    {"pelvic_incidence", "PI"},
+    {"pelvic_tilt", "PT"}};
+
+struct RangeTable {
+    std::vector<std::pair<std::string, PatientPanel::NormalRange>> rows;
+    QString error;
+};
+
+/// resources/data/sagittal_normal_ranges.csv, read once.
+const RangeTable& rangeTable() {
+    static const RangeTable table = [] {
+        RangeTable t;
+        try {
+            const engine::CsvTable csv = engine::CsvTable::read(engine::defaultDataDirectory() /
+                                                                "sagittal_normal_ranges.csv");
+            for (const auto& row : csv.rows()) {
+                PatientPanel::NormalRange r;
+                r.definition = QString::fromStdString(csv.field(row, "definition"));
+                r.low = csv.number(row, "low");
+                r.high = csv.number(row, "high");
+                r.population = QString::fromStdString(csv.field(row, "population"));
+                r.source = QString::fromStdString(csv.field(row, "source"));
+                r.note = QString::fromStdString(csv.field(row, "note"));
+                t.rows.emplace_back(csv.field(row, "measure"), r);
+            }
+        } catch (const std::exception& e) {
+            t.error = QString::fromLocal8Bit(e.what());
+        }
+        return t;
+    }();
+    return table;
+}
+
+QString dashed(QString definition) {
+    return definition.replace(QLatin1Char('-'), QChar(0x2013));
+}
+
 } // namespace
+
+std::vector<PatientPanel::NormalRange> PatientPanel::normalRanges(SagittalField f) const {
+    std::vector<NormalRange> out;
+    for (const auto& [measure, r] : rangeTable().rows)
+        if (measure == kFieldRanges[static_cast<int>(f)].measure)
+            out.push_back(r);
+    return out;
+}
+
+std::optional<PatientPanel::NormalRange> PatientPanel::normalRange(SagittalField f) const {
+    for (const NormalRange& r : normalRanges(f))
+        if (r.definition == QLatin1String(kFieldRanges[static_cast<int>(f)].definition))
+            return r;
+    return std::nullopt;
+}
+
+QString PatientPanel::bendingTitle(BendingCurve curve) {
+    switch (curve) {
+    case BendingCurve::ProximalThoracic:
+        return tr("Proximal thoracic");
+    case BendingCurve::MainThoracic:
+        return tr("Main thoracic");
+    case BendingCurve::ThoracolumbarLumbar:
+        return tr("Thoracolumbar / lumbar");
+    }
+    return {};
+}
+
+engine::BendingCobbs PatientPanel::bendingCobbs() const {
+    engine::BendingCobbs b;
+    std::optional<double>* fields[] = {&b.proximalThoracic, &b.mainThoracic,
+                                       &b.thoracolumbarLumbar};
+    for (int i = 0; i < kBendingCurveCount; ++i) {
+        const QDoubleSpinBox* spin = m_bending[static_cast<std::size_t>(i)];
+        if (spin->value() > spin->minimum())
+            *fields[i] = spin->value() * kRadPerDeg;
+    }
+    return b;
+}
+
+void PatientPanel::setBendingCobbs(const engine::BendingCobbs& bending) {
+    const std::optional<double> fields[] = {bending.proximalThoracic, bending.mainThoracic,
+                                            bending.thoracolumbarLumbar};
+    for (int i = 0; i < kBendingCurveCount; ++i) {
+        QDoubleSpinBox* spin = m_bending[static_cast<std::size_t>(i)];
+        const QSignalBlocker block(spin);
+        spin->setValue(fields[i] ? toDeg(*fields[i]) : spin->minimum());
+    }
+    refresh();
+    emit bendingChanged();
+}
+
+void PatientPanel::updateNormalRanges(const double measuredDegrees[kSagittalFieldCount]) {
+    for (int i = 0; i < kSagittalFieldCount; ++i) {
+        const auto f = static_cast<SagittalField>(i);
+        QLabel* normal = m_normal[static_cast<std::size_t>(i)];
+        QLabel* measured = m_measured[static_cast<std::size_t>(i)];
+        const std::optional<NormalRange> range = normalRange(f);
+        QStringList tip;
+        for (const NormalRange& r : normalRanges(f))
+            tip << tr("<b>%1: %2° to %3°</b> (%4)<br>%5<br><i>%6</i>")
+                       .arg(dashed(r.definition), num(r.low), num(r.high),
+                            r.population.toHtmlEscaped(), r.source.toHtmlEscaped(),
+                            r.note.toHtmlEscaped());
+        if (!rangeTable().error.isEmpty())
+            tip << tr("Normal ranges unavailable: %1").arg(rangeTable().error.toHtmlEscaped());
+        normal->setToolTip(tip.join(QStringLiteral("<br><br>")));
+        if (!range) {
+            normal->setText(tr("—"));
+            measured->setStyleSheet(QString());
+            measured->setToolTip(QString());
+            continue;
+        }
+        normal->setText(
+            tr("%1–%2°").arg(num(range->low, range->low == std::round(range->low) ? 0 : 1),
+                             num(range->high, range->high == std::round(range->high) ? 0 : 1)));
+        const bool outside =
+            measuredDegrees[i] < range->low - 0.05 || measuredDegrees[i] > range->high + 0.05;
+        measured->setStyleSheet(outside ? QStringLiteral("color: #d35400; font-weight: bold;")
+                                        : QString());
+        measured->setToolTip(
+            outside ? tr("Outside the normal range %1–%2° (%3)")
+                          .arg(num(range->low), num(range->high), dashed(range->definition))
+                    : tr("Within the normal range"));
+    }
+}
 
 QString PatientPanel::sagittalTitle(SagittalField field) {
     switch (field) {
@@ -125,6 +258,9 @@ PatientPanel::PatientPanel(SpecEditor* editor, QWidget* parent)
     grid->addWidget(new QLabel(tr("<b>Cobb angle</b>"), sagittal), 0, 0);
     grid->addWidget(new QLabel(tr("<b>Requested</b>"), sagittal), 0, 1);
     grid->addWidget(new QLabel(tr("<b>Measured</b>"), sagittal), 0, 2);
+    auto* normalHeader = new QLabel(tr("<b>Normal</b>"), sagittal);
+    normalHeader->setToolTip(tr("Published normal ranges (hover a range for its source)"));
+    grid->addWidget(normalHeader, 0, 3);
     for (int i = 0; i < kSagittalFieldCount; ++i) {
         const auto f = static_cast<SagittalField>(i);
         auto* spin = new QDoubleSpinBox(sagittal);
@@ -140,6 +276,11 @@ PatientPanel::PatientPanel(SpecEditor* editor, QWidget* parent)
         grid->addWidget(new QLabel(sagittalTitle(f), sagittal), i + 1, 0);
         grid->addWidget(spin, i + 1, 1);
         grid->addWidget(measured, i + 1, 2);
+        auto* normal = new QLabel(sagittal);
+        normal->setObjectName(QStringLiteral("sagittalNormal%1").arg(i));
+        normal->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        grid->addWidget(normal, i + 1, 3);
+        m_normal[static_cast<std::size_t>(i)] = normal;
         m_sagittal[static_cast<std::size_t>(i)] = spin;
         m_measured[static_cast<std::size_t>(i)] = measured;
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, f](double v) {
@@ -149,7 +290,7 @@ PatientPanel::PatientPanel(SpecEditor* editor, QWidget* parent)
     }
     auto* note = new QLabel(tr("Sacral slope = pelvic incidence − pelvic tilt."), sagittal);
     note->setWordWrap(true);
-    grid->addWidget(note, kSagittalFieldCount + 1, 0, 1, 3);
+    grid->addWidget(note, kSagittalFieldCount + 1, 0, 1, 4);
     grid->setColumnStretch(0, 1);
     layout->addWidget(sagittal);
 
@@ -195,6 +336,39 @@ PatientPanel::PatientPanel(SpecEditor* editor, QWidget* parent)
         m_removeCurve->setEnabled(any);
     });
 
+    // Side-bending films, for Lenke's structural criteria.
+    auto* bending = new QGroupBox(tr("Side-bending Cobb angles (for the Lenke type)"), content);
+    auto* bg = new QGridLayout(bending);
+    for (int i = 0; i < kBendingCurveCount; ++i) {
+        const auto c = static_cast<BendingCurve>(i);
+        auto* spin = new QDoubleSpinBox(bending);
+        spin->setObjectName(QStringLiteral("bendingSpin%1").arg(i));
+        spin->setRange(-1.0, 120.0);
+        spin->setDecimals(1);
+        spin->setSuffix(tr(" °"));
+        spin->setSpecialValueText(tr("not measured"));
+        spin->setValue(-1.0);
+        spin->setKeyboardTracking(false);
+        spin->setToolTip(tr("Cobb angle of this curve on the side-bending radiograph towards "
+                            "its convexity; a curve of 25° or more on bending is structural "
+                            "(Lenke et al. 2001)"));
+        bg->addWidget(new QLabel(bendingTitle(c), bending), i, 0);
+        bg->addWidget(spin, i, 1);
+        m_bending[static_cast<std::size_t>(i)] = spin;
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
+            if (m_updating)
+                return;
+            refresh();
+            emit bendingChanged();
+        });
+    }
+    auto* bendingNote =
+        new QLabel(tr("Used only for the classification; not part of the spine."), bending);
+    bendingNote->setWordWrap(true);
+    bg->addWidget(bendingNote, kBendingCurveCount, 0, 1, 2);
+    bg->setColumnStretch(0, 1);
+    layout->addWidget(bending);
+
     // Clinical measures.
     auto* measures = new QGroupBox(tr("Clinical measures (of the current spine)"), content);
     auto* ml = new QVBoxLayout(measures);
@@ -225,7 +399,7 @@ void PatientPanel::refresh() {
                                   .arg(num(spec.subject.height * 100.0), num(spec.subject.mass),
                                        sexName(spec.subject.sex)));
 
-    m_measuresView->setSpine(m_editor->anatomy());
+    m_measuresView->setSpine(m_editor->anatomy(), bendingCobbs());
     const engine::SagittalMeasures& measured = m_measuresView->measures().sagittal;
     const double measuredValues[kSagittalFieldCount] = {
         measured.cervicalLordosis, measured.thoracicKyphosis, measured.lumbarLordosis,
@@ -237,6 +411,10 @@ void PatientPanel::refresh() {
         m_measured[static_cast<std::size_t>(i)]->setText(
             tr("%1°").arg(num(toDeg(measuredValues[i]))));
     }
+    double measuredDegrees[kSagittalFieldCount];
+    for (int i = 0; i < kSagittalFieldCount; ++i)
+        measuredDegrees[i] = toDeg(measuredValues[i]);
+    updateNormalRanges(measuredDegrees);
 
     const int selected = m_curves->currentRow();
     m_curves->setRowCount(static_cast<int>(spec.coronalCurves.size()));

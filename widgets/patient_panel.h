@@ -3,6 +3,7 @@
 // Every change goes through the SpecEditor as one undoable edit.
 #pragma once
 
+#include "engine/anatomy/measures.h"
 #include "engine/anatomy/spine_spec.h"
 #include "widgets/spec_editor.h"
 
@@ -10,6 +11,8 @@
 #include <QWidget>
 
 #include <array>
+#include <optional>
+#include <vector>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -32,6 +35,19 @@ public:
         PelvicTilt
     };
     static constexpr int kSagittalFieldCount = 5;
+    /// Side-bending Cobb angles of the three regional curves (Lenke's structural criteria).
+    enum class BendingCurve { ProximalThoracic, MainThoracic, ThoracolumbarLumbar };
+    static constexpr int kBendingCurveCount = 3;
+
+    /// A published normal range of a sagittal angle (resources/data/sagittal_normal_ranges.csv).
+    struct NormalRange {
+        QString definition; ///< end vertebrae, e.g. "T1-T12"
+        double low = 0;     ///< degrees
+        double high = 0;    ///< degrees
+        QString population;
+        QString source;
+        QString note;
+    };
 
     explicit PatientPanel(SpecEditor* editor, QWidget* parent = nullptr);
 
@@ -57,6 +73,20 @@ public:
         return m_sagittal[static_cast<std::size_t>(f)];
     }
     QLabel* measuredLabel(SagittalField f) const { return m_measured[static_cast<std::size_t>(f)]; }
+    /// The normal range shown beside a sagittal angle (its tooltip cites the sources).
+    QLabel* normalLabel(SagittalField f) const { return m_normal[static_cast<std::size_t>(f)]; }
+    /// The range shown for a field (the row whose end vertebrae match SpineLab's measure), if any.
+    std::optional<NormalRange> normalRange(SagittalField f) const;
+    /// Every published range of the measure a field shows (all definitions).
+    std::vector<NormalRange> normalRanges(SagittalField f) const;
+
+    /// Side-bending Cobb angles (degrees; empty: not measured). They are used by the Lenke
+    /// classification in the clinical measures; they are not part of the spine spec.
+    QDoubleSpinBox* bendingSpin(BendingCurve c) const {
+        return m_bending[static_cast<std::size_t>(c)];
+    }
+    engine::BendingCobbs bendingCobbs() const;
+    void setBendingCobbs(const engine::BendingCobbs& bending);
     QTableWidget* curveTable() const { return m_curves; }
     ClinicalMeasuresView* measuresView() const { return m_measuresView; }
     QPushButton* addCurveButton() const { return m_addCurve; }
@@ -65,8 +95,14 @@ public:
     void setMessageBoxesEnabled(bool enabled) { m_messageBoxes = enabled; }
 
     static QString sagittalTitle(SagittalField field);
+    static QString bendingTitle(BendingCurve curve);
+
+signals:
+    /// The side-bending angles changed (the project has unsaved changes).
+    void bendingChanged();
 
 private:
+    void updateNormalRanges(const double measuredDegrees[kSagittalFieldCount]);
     bool submit(const QString& text, const engine::SpineSpec& spec, const QString& mergeKey);
     void report(const QString& message);
     std::vector<std::string> curveLevels() const;
@@ -80,6 +116,8 @@ private:
     QLabel* m_currentSubject = nullptr;
     std::array<QDoubleSpinBox*, kSagittalFieldCount> m_sagittal{};
     std::array<QLabel*, kSagittalFieldCount> m_measured{};
+    std::array<QLabel*, kSagittalFieldCount> m_normal{};
+    std::array<QDoubleSpinBox*, kBendingCurveCount> m_bending{};
     QTableWidget* m_curves = nullptr;
     QPushButton* m_addCurve = nullptr;
     QPushButton* m_editCurve = nullptr;

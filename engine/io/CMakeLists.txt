@@ -17,6 +17,7 @@ add_library(spine_io_mesh STATIC
     mesh_import.cpp
     mesh_import_level.cpp
     mesh_repair.cpp
+    scan_dimensions.cpp
 )
 add_library(spine::io_mesh ALIAS spine_io_mesh)
 target_link_libraries(spine_io_mesh
@@ -37,11 +38,12 @@ add_library(spine_io_radiograph STATIC
     radiograph_calibration.cpp
     radiograph_image.cpp
     radiograph_loader.cpp
+    radiograph_study.cpp
     radiograph_view.cpp
 )
 add_library(spine::io_radiograph ALIAS spine_io_radiograph)
 target_include_directories(spine_io_radiograph SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(spine_io_radiograph
     PUBLIC spine_anatomy Eigen3::Eigen
-    PRIVATE ${OpenCV_LIBS} gdcmMSFF)
+    PRIVATE ${OpenCV_LIBS} gdcmMSFF nlohmann_json::nlohmann_json)
 spinelab_target_defaults(spine_io_radiograph)

@@ -1,0 +1,46 @@
+// The radiograph and scanned-vertebra tools of the workstation: the Radiographs dock and the
+// File menu's import actions (Load AP / Lateral Radiograph…, Import Scanned Vertebra…).
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+class QAction;
+class QDockWidget;
+
+namespace spine::widgets {
+class RadiographPanel;
+}
+
+namespace spine::app {
+
+class MainWindow;
+
+/// Adds its dock and actions to `window` (owned by it). One line in MainWindow's constructor:
+/// `new RadiographTools(this);`.
+class RadiographTools : public QObject {
+    Q_OBJECT
+public:
+    explicit RadiographTools(MainWindow* window);
+
+    widgets::RadiographPanel* panel() const { return m_panel; }
+    QDockWidget* dock() const { return m_dock; }
+    QAction* loadApAction() const { return m_loadAp; }
+    QAction* loadLateralAction() const { return m_loadLateral; }
+    QAction* importScanAction() const { return m_importScan; }
+
+    /// Opens the scanned-vertebra import dialog (File ▸ Import Scanned Vertebra…).
+    void importScannedVertebra();
+    /// Shows and raises the Radiographs dock.
+    void showPanel();
+
+private:
+    MainWindow* m_window;
+    widgets::RadiographPanel* m_panel = nullptr;
+    QDockWidget* m_dock = nullptr;
+    QAction* m_loadAp = nullptr;
+    QAction* m_loadLateral = nullptr;
+    QAction* m_importScan = nullptr;
+};
+
+} // namespace spine::app

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -124,15 +125,18 @@ fs::path defaultCasesDirectory() {
     }
     const fs::path data = defaultDataDirectory();
     // resources/data -> resources/cases; <prefix>/share/spinelab/data -> .../spinelab/cases
-    // (packaging/CMakeLists.txt installs both side by side).
-    const fs::path p = data.lexically_normal().parent_path() / "cases";
+    // (packaging/CMakeLists.txt installs both side by side); then the installed and source trees.
+    const fs::path beside = data.lexically_normal().parent_path() / "cases";
     std::error_code ec;
-    if (!fs::is_directory(p, ec)) {
-        throw DataError("the shipped load cases were not found: " + p.string() +
-                        " does not exist (it is installed beside the data directory " +
-                        data.string() + "; set SPINELAB_CASES_DIR)");
+    for (const fs::path& p :
+         {beside, fs::path(SPINELAB_INSTALLED_CASES_DIR), fs::path(SPINELAB_SOURCE_CASES_DIR)}) {
+        if (fs::is_regular_file(p / "t1_40N_pa.json", ec)) {
+            return p;
+        }
     }
-    return p;
+    throw DataError("the shipped load cases were not found (looked in " + beside.string() + ", " +
+                    SPINELAB_INSTALLED_CASES_DIR + " and " + SPINELAB_SOURCE_CASES_DIR +
+                    "); set SPINELAB_CASES_DIR");
 }
 
 std::vector<SpineCase> defaultLoadCases() {
@@ -439,6 +443,19 @@ std::optional<int> findCase(const Project& project, const std::string& nameOrNum
         return n - 1;
     }
     return std::nullopt;
+}
+
+fs::path projectAutosavePath(const fs::path& projectFile) {
+    return projectFile.parent_path() / ("." + projectFile.filename().string() + ".autosave");
+}
+
+std::string utcTimestamp() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
 }
 
 fs::path resolveProjectPath(const fs::path& projectFile, const fs::path& file) {

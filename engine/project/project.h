@@ -103,13 +103,21 @@ SpineCase caseForSolve(const Project& project, int index,
 std::optional<int> findCase(const Project& project, const std::string& nameOrNumber);
 
 /// Where the shipped load cases are: $SPINELAB_CASES_DIR if set, else the "cases" directory beside
-/// the data directory (resources/cases in the source tree, share/spinelab/cases installed).
-/// Throws DataError if it does not exist.
+/// the data directory (resources/cases in the source tree, share/spinelab/cases installed), else
+/// the installed or the source tree's cases. Throws DataError if none holds them.
 std::filesystem::path defaultCasesDirectory();
 
 /// A file name stem for a case's results: its output basename, else its name reduced to letters,
 /// digits, '-' and '_' (e.g. "t1_40_n_posterior-anterior"), else "case<number>".
 std::string caseResultsBasename(const SpineCase& c, int index);
+
+/// Where an autosave of `projectFile` goes: ".NAME.autosave" in the same directory (a project
+/// document, written with saveProject; loadProject reads it). Crash recovery: if it exists and is
+/// newer than the project file on the next start, offer it.
+std::filesystem::path projectAutosavePath(const std::filesystem::path& projectFile);
+
+/// The current time as ISO 8601 UTC ("2026-12-13T21:40:00Z"), for snapshots and sessions.
+std::string utcTimestamp();
 
 /// `file` of a session or offline result resolved against the project file's directory.
 std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile,

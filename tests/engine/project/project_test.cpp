@@ -1,6 +1,7 @@
 // The project document: exact round trip of every part, atomic save, migration of a spine file,
 // and refusal of truncated, wrong-typed and newer files with the file and field named and the file
 // on disk left untouched.
+#include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
 #include "engine/fe/case_validation.h"
@@ -12,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <stdlib.h>
 
 namespace spine::engine {
 namespace {
@@ -257,6 +260,51 @@ TEST_F(ProjectFiles, UnfinishedCasesSaveAndOpenAndAreReportedByValidation) {
     EXPECT_TRUE(back.cases[0].constraints.empty());
     const std::vector<CaseProblem> problems = validateCase(caseForSolve(back, 0));
     EXPECT_TRUE(hasErrors(problems));
+}
+
+TEST_F(ProjectFiles, ShippedCasesComeFromTheCasesDirectory) {
+    const fs::path shipped = defaultCasesDirectory();
+    EXPECT_TRUE(fs::is_regular_file(shipped / "t1_forward_sweep.json"));
+    // SPINELAB_CASES_DIR overrides it; a missing case is named.
+    for (const char* f : {"t1_40N_pa.json", "prone_t12_press.json", "t1_forward_sweep.json"}) {
+        fs::copy_file(shipped / f, m_dir / f);
+    }
+    std::string text = read(m_dir / "prone_t12_press.json");
+    text.replace(text.find("Prone patient"), 13, "Patient prone");
+    write("prone_t12_press.json", text);
+    ::setenv("SPINELAB_CASES_DIR", m_dir.c_str(), 1);
+    std::vector<SpineCase> cases;
+    EXPECT_NO_THROW(cases = defaultLoadCases());
+    fs::remove(m_dir / "t1_forward_sweep.json");
+    try {
+        defaultLoadCases();
+        ADD_FAILURE() << "no error";
+    } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("t1_forward_sweep.json"), std::string::npos)
+            << e.what();
+    }
+    ::unsetenv("SPINELAB_CASES_DIR");
+    ASSERT_EQ(cases.size(), 3u);
+    EXPECT_EQ(cases[1].name.substr(0, 13), "Patient prone");
+}
+
+TEST(Project, PathsNamesAndTimes) {
+    EXPECT_EQ(projectAutosavePath("/a/b/knee.slproj"), fs::path("/a/b/.knee.slproj.autosave"));
+    EXPECT_EQ(resolveProjectPath("/a/b/knee.slproj", "s/1.rec"), fs::path("/a/b/s/1.rec"));
+    EXPECT_EQ(resolveProjectPath("/a/b/knee.slproj", "/x/1.rec"), fs::path("/x/1.rec"));
+    SpineCase c;
+    c.name = "T1 40 N: posterior/anterior!";
+    EXPECT_EQ(caseResultsBasename(c, 4), "t1_40_n_posterior_anterior");
+    c.name = "***";
+    EXPECT_EQ(caseResultsBasename(c, 4), "case5");
+    c.outputBasename = "mine";
+    EXPECT_EQ(caseResultsBasename(c, 4), "mine");
+    const std::string t = utcTimestamp();
+    ASSERT_EQ(t.size(), 20u) << t;
+    EXPECT_EQ(t[4], '-');
+    EXPECT_EQ(t[10], 'T');
+    EXPECT_EQ(t.back(), 'Z');
+    EXPECT_GE(std::stoi(t.substr(0, 4)), 2024);
 }
 
 } // namespace

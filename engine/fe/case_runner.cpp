@@ -1,5 +1,6 @@
 #include "engine/fe/case_runner.h"
 
+#include "engine/fe/case_validation.h"
 #include "engine/fe/so3.h"
 
 #include <nlohmann/json.hpp>
@@ -459,6 +460,16 @@ int runSolveCommand(const std::filesystem::path& casePath, std::ostream& out, st
     CaseOutcome o;
     try {
         c = loadSpineCase(casePath);
+        // Problems are shown as what is wrong (vertebra, DOF), not as a solver failure.
+        const std::vector<CaseProblem> problems = validateCase(c);
+        std::istringstream lines(formatProblems(problems));
+        for (std::string line; std::getline(lines, line);) {
+            err << c.origin << ": " << line << '\n';
+        }
+        if (hasErrors(problems)) {
+            err << c.origin << ": not solved: the case has errors (above)\n";
+            return kCaseExitBadCase;
+        }
         o = solveSpineCase(c);
     } catch (const CaseFileError& e) {
         err << e.what() << '\n';

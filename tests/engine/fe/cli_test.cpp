@@ -99,7 +99,10 @@ TEST(CliSolve, BadCaseFilesExitWithStatusTwoNamingTheField) {
          "analysis.type"},
         {R"({"format": "spinelab-case", "boundary_conditions": [{"preset": "standing"}]})",
          "boundary_conditions[0].preset"},
-        {R"({"format": "spinelab-case", "boundary_conditions": []})", "free motions"},
+        {R"({"format": "spinelab-case", "boundary_conditions": []})", "under-constrained"},
+        {R"({"format": "spinelab-case", "boundary_conditions": [{"level": "L3", "fixed": ["x", "y", "z"]}],
+             "loads": [{"type": "force", "level": "T1", "force_N": [1, 0, 0]}]})",
+         "rotate freely about the vertical axis (Y; axial rotation) through L3"},
     };
     int i = 0;
     for (const auto& [text, field] : bad) {

@@ -5,6 +5,8 @@
 #include "engine/fe/case_validation.h"
 #include "engine/project/project.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -36,7 +38,7 @@ const char* analysisWord(CaseAnalysis a) {
 struct Args {
     std::vector<std::string> positional;
     std::optional<std::string> caseName, output, spine;
-    bool force = false, all = false, help = false;
+    bool force = false, all = false, json = false, help = false;
 };
 
 /// Returns false after printing a usage error.
@@ -71,6 +73,7 @@ bool parseArgs(const char* command, std::span<const std::string> args, CliIo io,
         if (std::any_of(flags.begin(), flags.end(), [&](const char* f) { return s == f; })) {
             a.force = a.force || s == "--force";
             a.all = a.all || s == "--all";
+            a.json = a.json || s == "--json";
             continue;
         }
         if (!s.empty() && s[0] == '-') {
@@ -158,14 +161,15 @@ int runNewProject(std::span<const std::string> args, CliIo io) {
 
 int runCases(std::span<const std::string> args, CliIo io) {
     Args a;
-    if (!parseArgs("cases", args, io, {}, {}, a)) {
+    if (!parseArgs("cases", args, io, {}, {"--json"}, a)) {
         return kExitUsage;
     }
     if (a.help) {
-        io.out << "Usage: spinelab-cli cases PROJECT\n\n"
+        io.out << "Usage: spinelab-cli cases PROJECT [--json]\n\n"
                   "Lists the load cases of a project (number, name, analysis, number of boundary\n"
                   "conditions and loads; * marks the active case) and the problems validation\n"
-                  "finds in each (errors stop 'run'; warnings do not).\n"
+                  "finds in each (errors stop 'run'; warnings do not). --json writes the same as\n"
+                  "JSON (problems with severity, level, dof, field, message).\n"
                   "Exit status: 0 listed, 2 bad arguments or an unreadable project.\n";
         return kExitOk;
     }
@@ -178,6 +182,33 @@ int runCases(std::span<const std::string> args, CliIo io) {
         return kExitUsage;
     }
     const std::string projectName = fs::path(a.positional[0]).filename().string();
+    if (a.json) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < p.cases.size(); ++i) {
+            const int index = static_cast<int>(i);
+            const SpineCase c = caseForSolve(p, index, projectName);
+            nlohmann::ordered_json problems = nlohmann::ordered_json::array();
+            for (const CaseProblem& q : validateCase(c)) {
+                problems.push_back(
+                    {{"severity", q.severity == CaseProblem::Severity::Error ? "error" : "warning"},
+                     {"level", q.level},
+                     {"dof", q.dof >= 0 ? nlohmann::ordered_json(caseDofName(q.dof))
+                                        : nlohmann::ordered_json()},
+                     {"field", q.field},
+                     {"message", q.message}});
+            }
+            list.push_back({{"number", index + 1},
+                            {"name", c.name},
+                            {"active", index == p.activeCase},
+                            {"analysis", analysisWord(c.analysis)},
+                            {"boundary_conditions", c.constraints.size()},
+                            {"loads", c.loads.size() + (c.gravity.isZero() ? 0u : 1u)},
+                            {"output_basename", c.outputBasename},
+                            {"problems", problems}});
+        }
+        io.out << nlohmann::ordered_json{{"project", projectName}, {"cases", list}}.dump(1) << '\n';
+        return kExitOk;
+    }
     io.out << "Load cases of " << projectName << ":\n";
     char buf[256];
     std::snprintf(buf, sizeof buf, "  %3s  %-44s %-9s %5s %5s  %s\n", "#", "name", "analysis",

@@ -6,6 +6,7 @@
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
 #include "engine/fe/case_runner.h"
+#include "engine/fe/case_validation.h"
 #include "engine/project/project.h"
 
 #include <gtest/gtest.h>
@@ -115,6 +116,24 @@ TEST_F(CliProject, CasesListsTheLoadCasesWithTheirProblems) {
     EXPECT_NE(r.out.find("6 error(s)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("translate freely along X"), std::string::npos) << r.out;
     EXPECT_EQ(cli({"cases", (m_dir / "missing.slproj").string()}).rc, 2);
+
+    // --json: the same, with every problem as the engine's validation gives it.
+    const CliRun j = cli({"cases", file.string(), "--json"});
+    ASSERT_EQ(j.rc, 0) << j.err;
+    const auto doc = nlohmann::json::parse(j.out);
+    ASSERT_EQ(doc["cases"].size(), p.cases.size());
+    const auto& second = doc["cases"][1];
+    EXPECT_EQ(second["number"], 2);
+    EXPECT_EQ(second["name"], p.cases[1].name);
+    const std::vector<engine::CaseProblem> problems =
+        engine::validateCase(engine::caseForSolve(p, 1, "p.slproj"));
+    ASSERT_EQ(second["problems"].size(), problems.size());
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+        EXPECT_EQ(second["problems"][i]["message"], problems[i].message);
+        EXPECT_EQ(second["problems"][i]["dof"], engine::caseDofName(problems[i].dof));
+    }
+    EXPECT_TRUE(doc["cases"][0]["problems"].empty());
+    EXPECT_EQ(doc["cases"][0]["active"], true);
 }
 
 TEST_F(CliProject, RunWritesTheEngineSolutionAndDoesNotOverwrite) {

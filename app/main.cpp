@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QRegularExpression>
 #include <QTextStream>
+#include <QTimer>
 
 #include <cstdio>
 
@@ -169,7 +170,7 @@ int main(int argc, char* argv[]) {
     QString error;
     const auto loaded = spine::app::loadSpine(project, &error);
     if (!loaded) {
-        report(QCoreApplication::translate("main", "Cannot Open Spine"), error);
+        report(QCoreApplication::translate("main", "Cannot Open Project"), error);
         return kExitFailure;
     }
 
@@ -200,5 +201,7 @@ int main(int argc, char* argv[]) {
                      });
     window.restoreSettings();
     window.show();
+    // Unsaved work of a SpineLab that did not quit normally: offered once the window is up.
+    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     return QApplication::exec();
 }

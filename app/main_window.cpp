@@ -1,5 +1,8 @@
 #include "app/main_window.h"
 
+#include "app/autosave.h"
+#include "app/solve_runner.h"
+
 #include "app/language.h"
 #include "app/spine_document.h"
 #include "widgets/dimension_table.h"
@@ -53,7 +56,8 @@ constexpr int kStateVersion = 1;
 
 MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow(parent) {
     setObjectName(QStringLiteral("SpineLabMainWindow"));
-    m_document = new SpineDocument(loaded.spec, loaded.anatomy, loaded.filePath, this);
+    m_document = new SpineDocument(loaded.project, loaded.anatomy, loaded.filePath,
+                                   loaded.convertedFrom, this);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     m_view = new widgets::SpineView(this);
@@ -63,6 +67,8 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
     createDocks();
     createDocumentActions();
     createActions();
+    createCaseTools();
+    createResultsTools();
     createMenus();
 
     m_selectionLabel = new QLabel(this);
@@ -77,6 +83,8 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
     m_properties->setSpine(spine);
     connect(m_document, &SpineDocument::specChanged, this, &MainWindow::onSpecChanged);
     connect(m_document, &SpineDocument::titleChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &SpineDocument::casesChanged, this, &MainWindow::onCasesChanged);
+    connect(m_document, &SpineDocument::activeCaseChanged, this, &MainWindow::onCasesChanged);
     connect(m_document, &SpineDocument::editRefused, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
     updateTitle();
@@ -93,6 +101,9 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
     m_hoverLabel->setText(tr("Left drag: rotate · Shift+left or middle drag: pan · "
                              "Wheel or right drag: zoom · Click: select"));
     updateSelectionStatus();
+    onCasesChanged();
+    if (!loaded.notice.isEmpty())
+        statusBar()->showMessage(loaded.notice, 15000);
     resize(1400, 900);
 }
 
@@ -144,22 +155,23 @@ void MainWindow::createDocks() {
 void MainWindow::createDocumentActions() {
     m_newAction = new QAction(tr("&New"), this);
     m_newAction->setShortcut(QKeySequence::New);
-    m_newAction->setStatusTip(tr("Start a new spine from the default template"));
+    m_newAction->setStatusTip(
+        tr("Start a new project on the default spine template with the example load cases"));
     connect(m_newAction, &QAction::triggered, this, &MainWindow::newDocument);
 
     m_openAction = new QAction(tr("&Open…"), this);
     m_openAction->setShortcut(QKeySequence::Open);
-    m_openAction->setStatusTip(tr("Open a spine file (JSON)"));
+    m_openAction->setStatusTip(tr("Open a SpineLab project (or an older spine file)"));
     connect(m_openAction, &QAction::triggered, this, &MainWindow::openInteractively);
 
     m_saveAction = new QAction(tr("&Save"), this);
     m_saveAction->setShortcut(QKeySequence::Save);
-    m_saveAction->setStatusTip(tr("Save the spine to its file"));
+    m_saveAction->setStatusTip(tr("Save the project to its file"));
     connect(m_saveAction, &QAction::triggered, this, &MainWindow::save);
 
     m_saveAsAction = new QAction(tr("Save &As…"), this);
     m_saveAsAction->setShortcut(QKeySequence::SaveAs);
-    m_saveAsAction->setStatusTip(tr("Save the spine to a new file (JSON)"));
+    m_saveAsAction->setStatusTip(tr("Save the project to a new file"));
     connect(m_saveAsAction, &QAction::triggered, this, &MainWindow::saveAsInteractively);
 
     m_undoAction = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
@@ -199,7 +211,7 @@ bool MainWindow::maybeSave() {
         return true;
     QMessageBox box(
         QMessageBox::Warning, tr("Unsaved Changes"),
-        tr("The spine \"%1\" has unsaved changes. Save them?").arg(m_document->displayName()),
+        tr("The project \"%1\" has unsaved changes. Save them?").arg(m_document->displayName()),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
     box.setObjectName(QStringLiteral("unsavedChangesBox"));
     box.setDefaultButton(QMessageBox::Save);
@@ -218,7 +230,7 @@ void MainWindow::newDocument() {
         return;
     QString error;
     if (!m_document->newFromTemplate(&error))
-        showError(tr("New Spine"), error);
+        showError(tr("New Project"), error);
 }
 
 static QString lastSpineDirectory() {
@@ -231,20 +243,25 @@ static QString lastSpineDirectory() {
 void MainWindow::openInteractively() {
     if (!maybeSave())
         return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Spine"), lastSpineDirectory(),
-                                                      tr("Spine files (*.json);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Project"), lastSpineDirectory(),
+        tr("SpineLab projects (*.spinelab);;Older spine files (*.json);;All files (*)"));
     if (!path.isEmpty())
         openFile(path);
 }
 
 bool MainWindow::openFile(const QString& path) {
     QString error;
-    if (!m_document->open(path, &error)) {
-        showError(tr("Cannot Open Spine"), error);
+    QString notice;
+    if (!m_document->open(path, &error, &notice)) {
+        showError(tr("Cannot Open Project"), error);
         return false;
     }
     QSettings().setValue(QStringLiteral("document/lastDir"), QFileInfo(path).absolutePath());
-    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    statusBar()->showMessage(notice.isEmpty() ? tr("Opened %1").arg(QDir::toNativeSeparators(path))
+                                              : notice,
+                             notice.isEmpty() ? 5000 : 15000);
     return true;
 }
 
@@ -253,7 +270,7 @@ bool MainWindow::save() {
         return saveAsInteractively();
     QString error;
     if (!m_document->save(&error)) {
-        showError(tr("Spine Not Saved"), error);
+        showError(tr("Project Not Saved"), error);
         return false;
     }
     statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(m_document->filePath())),
@@ -262,25 +279,28 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAsInteractively() {
-    const QString suggested = m_document->filePath().isEmpty()
-                                  ? QDir(lastSpineDirectory()).filePath(tr("spine.json"))
-                                  : m_document->filePath();
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Spine As"), suggested,
-                                                tr("Spine files (*.json)"));
+    const QString suggested =
+        m_document->suggestedPath().isEmpty()
+            ? QDir(lastSpineDirectory()).filePath(tr("patient") + QStringLiteral(".spinelab"))
+            : m_document->suggestedPath();
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), suggested,
+                                                tr("SpineLab projects (*.spinelab)"));
     if (path.isEmpty())
         return false;
-    if (!path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
-        path += QStringLiteral(".json");
+    if (!path.endsWith(QLatin1String(".spinelab"), Qt::CaseInsensitive) &&
+        !path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
+        path += QStringLiteral(".spinelab");
     return saveFileAs(path);
 }
 
 bool MainWindow::saveFileAs(const QString& path) {
     QString error;
     if (!m_document->saveAs(path, &error)) {
-        showError(tr("Spine Not Saved"), error);
+        showError(tr("Project Not Saved"), error);
         return false;
     }
     QSettings().setValue(QStringLiteral("document/lastDir"), QFileInfo(path).absolutePath());
+    addRecentFile(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
     return true;
 }
@@ -379,6 +399,9 @@ void MainWindow::createMenus() {
     m_fileMenu = file;
     file->addAction(m_newAction);
     file->addAction(m_openAction);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     file->addAction(m_saveAction);
     file->addAction(m_saveAsAction);
     file->addSeparator();
@@ -393,6 +416,8 @@ void MainWindow::createMenus() {
     edit->addSeparator();
     edit->addAction(m_copyAction);
     edit->addAction(m_clearSelectionAction);
+    edit->addSeparator();
+    addSnapshotActions(edit);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     for (QAction* a : m_viewActions)
@@ -428,6 +453,8 @@ void MainWindow::createMenus() {
     }
     connect(m_languageGroup, &QActionGroup::triggered, this,
             [this](QAction* a) { chooseLanguage(a->data().toString()); });
+
+    createCaseMenus();
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(m_helpAction);
@@ -553,7 +580,39 @@ QString MainWindow::helpText() {
         "heads). Lengths are shown in millimetres, angles in degrees.</p>"
         "<h3>Screenshots</h3>"
         "<p>File ▸ Save Screenshot (Ctrl+Shift+S) writes the 3D view as a PNG image. "
-        "From a terminal: <tt>spinelab --screenshot spine.png --view left</tt>.</p>");
+        "From a terminal: <tt>spinelab --screenshot spine.png --view left</tt>.</p>"
+        "<h3>Projects</h3>"
+        "<p>A project (<tt>.spinelab</tt>) holds the patient's spine, the load cases with "
+        "their boundary conditions and loads, snapshots and references to offline results. "
+        "File ▸ New starts from the default template with the example load cases; File ▸ Open "
+        "Recent lists the last projects. Older spine files (<tt>.json</tt>) open as converted "
+        "projects: saving asks for a new name, so the old file stays as it was. Every change "
+        "can be undone (Edit ▸ Undo, Ctrl+Z; the Undo History panel lists them). Unsaved work "
+        "is autosaved every few minutes; after a crash SpineLab offers to recover it at the "
+        "next start.</p>"
+        "<h3>Load cases</h3>"
+        "<p>The Load Cases panel lists the project's cases (New, Duplicate, Remove, and "
+        "Examples: the chapter's 40 N push on T1, the prone press on T12 and the force sweep "
+        "on T1). For the selected case:</p><ul>"
+        "<li><b>Boundary Conditions</b>: one row per vertebra of the model, one column per "
+        "degree of freedom (X, Y, Z in mm; RX, RY, RZ in degrees; world axes). Tick a cell to "
+        "fix it, double-click it to prescribe a value. Presets: pelvis fixed (6 DOF), T1 held "
+        "in the horizontal plane (prone), seated (pelvis on the seat; pelvic tilt free), free. "
+        "Constraints are drawn on the vertebrae in the 3D view.</li>"
+        "<li><b>Loads</b>: Add Force / Add Moment put a load on the selected vertebra; type "
+        "its components (N, N m) in the table, choose the point (body centre or landmark "
+        "A–E), or drag the tail of the selected force arrow in the 3D view. A follower load "
+        "compresses the spine along its curve. Gravity is a check box.</li>"
+        "<li><b>Checks</b>: what must be fixed before solving (an under-constrained spine with "
+        "its free motion named, a contradictory constraint, an unknown level).</li></ul>"
+        "<h3>Solving and results</h3>"
+        "<p>Analysis ▸ Solve Load Case (F5) runs the solve in the background: the progress "
+        "bar in the status bar shows the steps, Cancel Solve (Ctrl+.) stops it. The Results "
+        "panel then shows the deformed spine over the initial one (magnification, ghost, "
+        "colour by displacement), tables of the vertebrae's translations and rotations, disc "
+        "forces and moments and the reactions, and plots of translation versus force and of "
+        "the disc axial force per level; tables export as CSV, plots as PNG or SVG. From a "
+        "terminal: <tt>spinelab-cli run PROJECT --case NAME</tt>.</p>");
 }
 
 void MainWindow::showHelp() {
@@ -625,6 +684,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    if (m_solveRunner->isRunning()) {
+        m_solveRunner->cancel();
+        m_solveRunner->wait(-1);
+    }
+    m_autosave->removeCopy();
     saveSettings();
     QMainWindow::closeEvent(event);
 }

@@ -3,10 +3,14 @@
 
 #include "app/spine_loading.h"
 #include "engine/anatomy/spine_anatomy.h"
+#include "engine/fe/spine_case.h"
 #include "widgets/spine_view.h"
 
 #include <QMainWindow>
 #include <QString>
+
+#include <memory>
+#include <vector>
 
 class QAction;
 class QActionGroup;
@@ -15,16 +19,24 @@ class QLabel;
 class QMenu;
 class QUndoView;
 
+class QProgressBar;
+class QToolButton;
+
 namespace spine::widgets {
+class CasePanel;
 class DimensionTable;
 class ModelTree;
 class PatientPanel;
 class PropertiesPanel;
+class ResultsPanel;
 } // namespace spine::widgets
 
 namespace spine::app {
 
+class Autosave;
+class SolveRunner;
 class SpineDocument;
+struct RecoverableProject;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -40,6 +52,34 @@ public:
     widgets::PatientPanel* patientPanel() const { return m_patientPanel; }
     QUndoView* undoView() const { return m_undoView; }
     SpineDocument* document() const { return m_document; }
+    widgets::CasePanel* casePanel() const { return m_casePanel; }
+    widgets::ResultsPanel* resultsPanel() const { return m_resultsPanel; }
+    SolveRunner* solveRunner() const { return m_solveRunner; }
+    Autosave* autosave() const { return m_autosave; }
+
+    /// Analysis > Solve: checks the active load case (problems are listed under Checks and
+    /// nothing runs) and solves it on a worker thread. False if it did not start.
+    bool solveActiveCase();
+    /// Analysis > Cancel Solve.
+    void cancelSolve();
+
+    /// Offers to recover projects autosaved by a SpineLab that did not quit normally (asks the
+    /// user for each). Called once after the window is shown.
+    void offerRecovery();
+    /// Replaces the document by a recovered copy (after maybeSave()); false with a message.
+    bool recover(const RecoverableProject& r);
+
+    /// The outcome of the last solve (null before any) and the case it solved.
+    std::shared_ptr<const engine::CaseOutcome> lastOutcome() const { return m_lastOutcome; }
+    std::shared_ptr<const engine::SpineCase> lastSolvedCase() const { return m_lastSolvedCase; }
+
+    /// Edit > Take Snapshot: keeps a named copy of the spine in the project (undoable).
+    bool takeSnapshot(const QString& name);
+    /// Edit > Restore Snapshot: makes snapshot `index` the spine again (one undoable edit).
+    bool restoreSnapshot(int index);
+
+    /// The recent project files (File > Open Recent), newest first.
+    static QStringList recentFiles();
 
     /// File > Open without the file dialog: false (and an error message) if it cannot be opened;
     /// the current document and the file on disk are then unchanged.
@@ -86,6 +126,21 @@ private:
     void showError(const QString& title, const QString& message);
     void createMenus();
     void createDocks();
+    // Load cases, solving, results, autosave and recent files (main_window_cases.cpp).
+    void createCaseTools();
+    void createCaseMenus();
+    void onCasesChanged();
+    void onSolveProgress(int done, int total, const QString& stage);
+    void onSolveFinished();
+    void updateCaseGlyphs();
+    // The results of the last solve and the case glyphs in the view (main_window_results.cpp).
+    void createResultsTools();
+    void showResults();
+    void showCaseGlyphs();
+    void updateSolveActions();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void addSnapshotActions(QMenu* edit);
     void saveSettings() const;
     void updateSelectionStatus();
     void saveScreenshotInteractively();
@@ -126,6 +181,26 @@ private:
     QAction* m_aboutAction = nullptr;
     QAction* m_aboutQtAction = nullptr;
     QActionGroup* m_languageGroup = nullptr;
+    widgets::CasePanel* m_casePanel = nullptr;
+    SolveRunner* m_solveRunner = nullptr;
+    Autosave* m_autosave = nullptr;
+    QProgressBar* m_solveProgress = nullptr;
+    QToolButton* m_cancelSolveButton = nullptr;
+    QAction* m_solveAction = nullptr;
+    QAction* m_cancelSolveAction = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QMenu* m_analysisMenu = nullptr;
+    std::shared_ptr<const engine::CaseOutcome> m_lastOutcome;
+    std::shared_ptr<const engine::SpineCase> m_lastSolvedCase;
+    int m_dragGesture = 0;
+    widgets::ResultsPanel* m_resultsPanel = nullptr;
+    int m_resultsFrame = 0;
+    double m_resultsScale = 1.0;
+    bool m_resultsGhost = true;
+    bool m_resultsColour = false;
+    std::vector<int> m_glyphLoads; ///< load row of each load glyph in the view ///< counts
+                                   ///< load-arrow drags, so each drag is one undo step
+
     QMenu* m_viewMenu = nullptr;
     QMenu* m_fileMenu = nullptr;
     QMenu* m_panelsMenu = nullptr;

@@ -1,7 +1,7 @@
 #include "app/spec_change_command.h"
 
 #include "app/spine_document.h"
-#include "engine/anatomy/spec_json.h"
+#include "engine/project/project.h"
 
 #include <utility>
 
@@ -13,11 +13,11 @@ SpecChangeCommand::SpecChangeCommand(SpineDocument* document, const QString& tex
       m_after(std::move(after)), m_mergeKey(std::move(mergeKey)) {}
 
 void SpecChangeCommand::redo() {
-    m_document->applyState(m_after.spec, m_after.anatomy);
+    m_document->applyState(m_after.project, m_after.anatomy);
 }
 
 void SpecChangeCommand::undo() {
-    m_document->applyState(m_before.spec, m_before.anatomy);
+    m_document->applyState(m_before.project, m_before.anatomy);
 }
 
 bool SpecChangeCommand::mergeWith(const QUndoCommand* other) {
@@ -27,7 +27,7 @@ bool SpecChangeCommand::mergeWith(const QUndoCommand* other) {
     m_after = o->m_after;
     setText(o->text());
     // Back where it started: the merged step does nothing and leaves the stack.
-    if (engine::specToJson(m_after.spec) == engine::specToJson(m_before.spec))
+    if (engine::projectToJson(m_after.project) == engine::projectToJson(m_before.project))
         setObsolete(true);
     return true;
 }

@@ -1,8 +1,10 @@
-// One undoable change of the spine spec: the spec (and spine) before and after.
+// One undoable change of the document: the project (spine spec and load cases) and the spine built
+// from it, before and after.
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
 #include "engine/anatomy/spine_spec.h"
+#include "engine/project/project.h"
 
 #include <QString>
 #include <QUndoCommand>
@@ -18,7 +20,7 @@ public:
     static constexpr int kMergeId = 0x5350; // any commands with a merge key may merge
 
     struct State {
-        engine::SpineSpec spec;
+        engine::Project project;
         engine::SpineAnatomy anatomy;
     };
 

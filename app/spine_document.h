@@ -1,8 +1,12 @@
-// The open document: the editable spine spec, its undo stack, file path and modified state.
+// The open document: the project (the editable spine spec, the load cases with their boundary
+// conditions and loads, snapshots, sessions, offline results), its undo stack, file path and
+// modified state.
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
 #include "engine/anatomy/spine_spec.h"
+#include "engine/project/project.h"
+#include "widgets/case_editor.h"
 #include "widgets/spec_editor.h"
 
 #include <QObject>
@@ -12,56 +16,83 @@ class QUndoStack;
 
 namespace spine::app {
 
-/// Holds the spec a clinician edits and the spine built from it. Every change is a QUndoCommand
-/// on undoStack(); after each change (edit, undo, redo, open, new) the spine is rebuilt and
-/// specChanged() is emitted. A spec that cannot be built is refused: nothing changes.
-class SpineDocument : public QObject, public widgets::SpecEditor {
+/// Holds the project a clinician edits and the spine built from its spec. Every change is a
+/// QUndoCommand on undoStack(); after each change (edit, undo, redo, open, new) specChanged() is
+/// emitted if the spine changed (it is rebuilt) and casesChanged() if the load cases changed. A
+/// spec that cannot be built is refused: nothing changes.
+class SpineDocument : public QObject, public widgets::SpecEditor, public widgets::CaseEditor {
     Q_OBJECT
 public:
-    /// A document on `spec` (already built as `anatomy`), read from `filePath` ("" = untitled).
-    SpineDocument(engine::SpineSpec spec, engine::SpineAnatomy anatomy, QString filePath,
-                  QObject* parent = nullptr);
+    /// A document on `project` (its spine already built as `anatomy`), read from `filePath`
+    /// ("" = untitled), or converted from the older document `convertedFrom`.
+    SpineDocument(engine::Project project, engine::SpineAnatomy anatomy, QString filePath,
+                  QString convertedFrom = {}, QObject* parent = nullptr);
     ~SpineDocument() override;
 
-    const engine::SpineSpec& spec() const override { return m_spec; }
+    const engine::SpineSpec& spec() const override { return m_project.spine; }
     const engine::SpineAnatomy& anatomy() const override { return m_anatomy; }
     bool submitEdit(const QString& text, const engine::SpineSpec& newSpec, const QString& mergeKey,
                     QString* error) override;
 
+    const engine::Project& project() const override { return m_project; }
+    bool submitProjectEdit(const QString& text, const engine::Project& newProject,
+                           const QString& mergeKey, QString* error) override;
+    int activeCase() const override { return m_project.activeCase; }
+    void setActiveCase(int index) override;
+
     QUndoStack* undoStack() const { return m_undoStack; }
     QString filePath() const { return m_filePath; }
-    /// The file name, or "Untitled spine" (translated).
+    /// The file name, or "Untitled project" (translated); a document converted from an older
+    /// format is named after its old file with "(converted)".
     QString displayName() const;
+    /// Where Save As proposes to save (the file, or for a converted document its new name).
+    QString suggestedPath() const;
     bool isModified() const;
 
     /// Replaces the document by the default template (untitled, unmodified, empty undo stack).
     /// Returns false with *error if the template cannot be loaded (the document is unchanged).
     bool newFromTemplate(QString* error);
-    /// Opens a spine JSON file. On failure (missing, corrupt, newer version, impossible spine)
-    /// the document is unchanged, the file is untouched and *error says why.
-    bool open(const QString& path, QString* error);
+    /// Opens a project file, or an older document (a spine file), which is converted: it is then
+    /// untitled (Save asks for a new name, so the old file is never overwritten) and *notice says
+    /// so. On failure (missing, corrupt, newer version, impossible spine) the document is
+    /// unchanged, the file is untouched and *error says why.
+    bool open(const QString& path, QString* error, QString* notice = nullptr);
+    /// Replaces the document by a recovered autosave of `originalPath` ("" = it was untitled):
+    /// the recovered state is shown as modified, to be saved by the user.
+    bool recover(const QString& autosavePath, const QString& originalPath, QString* error);
     /// Saves to filePath() (atomically). False with *error if untitled or on failure.
     bool save(QString* error);
     /// Saves to `path` (atomically) and makes it the document's file.
     bool saveAs(const QString& path, QString* error);
 
-    /// For undo commands: makes `spec` (built as `anatomy`) current, without touching the stack.
-    void applyState(const engine::SpineSpec& spec, const engine::SpineAnatomy& anatomy);
+    /// Writes the current state to `path` (atomically) without changing the file name or the
+    /// modified state (autosave).
+    bool writeCopy(const QString& path, QString* error) const;
+
+    /// For undo commands: makes `project` (its spine built as `anatomy`) current, without touching
+    /// the stack.
+    void applyState(const engine::Project& project, const engine::SpineAnatomy& anatomy);
 
 signals:
     /// The spec and spine changed (after an edit, undo, redo, new or open).
     void specChanged();
+    /// The load cases changed (after an edit, undo, redo, new or open).
+    void casesChanged();
+    /// Another load case was selected.
+    void activeCaseChanged(int index);
     /// The file path or modified state changed (for the window title).
     void titleChanged();
     /// An edit was refused; `message` says why (translated).
     void editRefused(const QString& message);
 
 private:
-    void replaceAll(engine::SpineSpec spec, engine::SpineAnatomy anatomy, QString filePath);
+    void replaceAll(engine::Project project, engine::SpineAnatomy anatomy, QString filePath,
+                    QString convertedFrom = {});
 
-    engine::SpineSpec m_spec;
+    engine::Project m_project;
     engine::SpineAnatomy m_anatomy;
     QString m_filePath;
+    QString m_convertedFrom; ///< the older file a converted document was read from
     QUndoStack* m_undoStack = nullptr;
 };
 

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 
 #include <exception>
+#include <filesystem>
 #include <utility>
 
 namespace spine::app {
@@ -26,20 +27,34 @@ std::optional<LoadedSpine> loadSpine(const QString& projectPath, QString* error)
     };
     try {
         if (projectPath.isEmpty()) {
-            engine::SpineSpec spec = engine::defaultSpineSpec();
-            engine::SpineAnatomy anatomy = engine::buildSpine(spec);
-            return LoadedSpine{std::move(anatomy), tr("Default spine template"), std::move(spec),
-                               QString()};
+            engine::Project project = engine::defaultProject();
+            engine::SpineAnatomy anatomy = engine::buildSpine(project.spine);
+            return LoadedSpine{std::move(anatomy), tr("Default spine template"),
+                               std::move(project), QString(),
+                               QString(),          QString()};
         }
         const QFileInfo info(projectPath);
         if (!info.exists())
             return fail(tr("The project file \"%1\" does not exist.").arg(projectPath));
         if (!info.isFile() || !info.isReadable())
             return fail(tr("The project file \"%1\" cannot be read.").arg(projectPath));
-        const engine::SpineSpec spec =
-            engine::loadSpecJson(std::filesystem::path(projectPath.toStdString()));
-        engine::SpineAnatomy anatomy = engine::buildSpine(spec);
-        return LoadedSpine{std::move(anatomy), info.fileName(), spec, info.absoluteFilePath()};
+        engine::ProjectLoadInfo load;
+        engine::Project project =
+            engine::loadProject(std::filesystem::path(projectPath.toStdU16String()), &load);
+        engine::SpineAnatomy anatomy = engine::buildSpine(project.spine);
+        if (load.migrated) {
+            return LoadedSpine{
+                std::move(anatomy),
+                info.fileName(),
+                std::move(project),
+                QString(),
+                info.absoluteFilePath(),
+                tr("\"%1\" is an older SpineLab document (%2). It was converted to a project; "
+                   "saving asks for a new file name, so the original file stays as it is.")
+                    .arg(info.fileName(), QString::fromStdString(load.migratedFrom))};
+        }
+        return LoadedSpine{std::move(anatomy),      info.fileName(), std::move(project),
+                           info.absoluteFilePath(), QString(),       QString()};
     } catch (const std::exception& e) {
         const QString what = QString::fromLocal8Bit(e.what());
         if (projectPath.isEmpty())

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
+#include "engine/project/project.h"
 
 #include <QString>
 
@@ -11,9 +12,13 @@ namespace spine::app {
 
 struct LoadedSpine {
     engine::SpineAnatomy anatomy;
-    QString documentName;   ///< "Default spine template" or the project file name
-    engine::SpineSpec spec; ///< the spec `anatomy` was built from
-    QString filePath;       ///< absolute path of the project file; empty for the template
+    QString documentName;    ///< "Default spine template" or the project file name
+    engine::Project project; ///< its spine is the spec `anatomy` was built from
+    QString filePath;        ///< absolute path of the project file; empty for the template
+    /// A document of an older format (a spine file) converted to a project: its path (filePath is
+    /// then empty, so saving never overwrites it) and a translated notice saying so.
+    QString convertedFrom;
+    QString notice;
 };
 
 /// Builds the default template (projectPath empty) or the spine of a project file. On failure

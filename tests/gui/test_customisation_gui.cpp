@@ -304,7 +304,7 @@ void CustomisationGuiTest::undoRedoRestoresExactly() {
     QCOMPARE(m_window->patientPanel()
                  ->sagittalSpin(PatientPanel::SagittalField::ThoracicKyphosis)
                  ->value(),
-             m_spine->spec.sagittal.thoracicKyphosis / kDeg);
+             m_spine->project.spine.sagittal.thoracicKyphosis / kDeg);
     for (std::size_t i = 0; i < m_spine->anatomy.vertebrae.size(); ++i)
         QVERIFY(m_window->view()->spine().vertebrae[i].X_WV.isApprox(
             m_spine->anatomy.vertebrae[i].X_WV, 1e-12));

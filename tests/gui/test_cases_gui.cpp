@@ -11,6 +11,8 @@
 #include "engine/project/project.h"
 #include "widgets/case_panel.h"
 #include "widgets/gl_check.h"
+#include "widgets/results_panel.h"
+#include "widgets/results_table_model.h"
 #include "widgets/spine_view.h"
 
 #include <QAbstractItemView>
@@ -283,6 +285,17 @@ void CasesGuiTest::buildSolveUndoSaveReopen() {
     QVERIFY(t1->translation.x() > 0.005);
     QVERIFY(t1->translation.z() > 0);
     QVERIFY(m_window->view()->isDeformed());
+    // The results table shows the engine's numbers (mm) for every vertebra of the last frame.
+    spine::widgets::ResultsTableModel* table =
+        m_window->resultsPanel()->tableModel(spine::widgets::ResultsPanel::Table::Levels);
+    QCOMPARE(table->rowCount(), static_cast<int>(b.size()));
+    QVERIFY(table->columnTitle(0).contains(QStringLiteral("Translation X")));
+    for (int row = 0; row < table->rowCount(); ++row) {
+        const auto& v = b[static_cast<std::size_t>(row)];
+        QCOMPARE(table->rowName(row), QString::fromStdString(v.name));
+        for (int k = 0; k < 3; ++k)
+            QVERIFY(std::abs(table->value(row, k) - 1000.0 * v.translation[k]) < 1e-9);
+    }
     if (qEnvironmentVariableIsSet("SPINELAB_SCREENSHOT_DIR")) {
         // For looking at: the case panel and the results after the solve.
         if (auto* dock = m_window->findChild<QDockWidget*>(QStringLiteral("caseDock")))

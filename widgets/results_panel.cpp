@@ -13,6 +13,8 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QHorizontalBarSeries>
@@ -27,6 +29,7 @@
 #include <QPushButton>
 #include <QSaveFile>
 #include <QScatterSeries>
+#include <QScopeGuard>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
@@ -511,7 +514,7 @@ void ResultsPanel::updateTranslationPlot() {
     current->setName(tr("Shown step"));
     current->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
     current->setMarkerSize(11);
-    current->setColor(QColor(255, 140, 0));
+    current->setColor(Qt::white);
     current->setBorderColor(Qt::black);
     for (const QString& level : plottedLevels()) {
         auto* s = new QLineSeries;
@@ -547,10 +550,15 @@ void ResultsPanel::updateTranslationPlot() {
     chart->addSeries(current);
     current->attachAxis(ax);
     current->attachAxis(ay);
-    const auto [x0, x1] = paddedRange(xlo, xhi);
+    // Axes include zero (no load, no motion) and pad only where there are data.
+    const auto [x0, x1] = paddedRange(std::min(xlo, 0.0), std::max(xhi, 0.0));
     const auto [y0, y1] = paddedRange(std::min(ylo, 0.0), std::max(yhi, 0.0));
-    ax->setRange(std::min(0.0, x0), x1);
-    ay->setRange(y0, y1);
+    ax->setRange(xlo < 0 ? x0 : 0.0, xhi > 0 ? x1 : 0.0);
+    ay->setRange(ylo < 0 ? y0 : 0.0, yhi > 0 ? y1 : 0.0);
+    if (!(ax->max() > ax->min()))
+        ax->setRange(x0, x1);
+    if (!(ay->max() > ay->min()))
+        ay->setRange(y0, y1);
     ax->applyNiceNumbers();
     ay->applyNiceNumbers();
     chart->legend()->setAlignment(Qt::AlignRight);
@@ -655,12 +663,23 @@ bool ResultsPanel::exportPlot(Plot plot, const QString& path, bool overwrite,
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix != QLatin1String("png") && suffix != QLatin1String("svg"))
         return fail(error, tr("\"%1\": plots are exported as PNG (.png) or SVG (.svg).").arg(path));
+    // Render the chart itself (not the widget): a plot on a hidden tab has no laid-out view, so
+    // it is laid out at the export size for the moment of the export.
+    QChart* chart = chartView(plot)->chart();
     QChartView* view = chartView(plot);
-    QSize size = view->size();
-    if (!view->isVisible() || size.width() < 200 || size.height() < 150) {
-        size = QSize(kExportWidth, kExportHeight);
-        view->resize(size);
+    const bool laidOut = view->isVisible() && view->width() >= 200 && view->height() >= 150;
+    const QSizeF oldSize = chart->size();
+    const QSize size = laidOut ? view->size() : QSize(kExportWidth, kExportHeight);
+    if (!laidOut) {
+        chart->resize(size);
+        if (chart->layout() != nullptr)
+            chart->layout()->activate();
     }
+    const auto restore = qScopeGuard([&] {
+        if (!laidOut)
+            chart->resize(oldSize);
+    });
+    const QRectF source = chart->sceneBoundingRect();
     const QRect target(QPoint(0, 0), size);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
@@ -670,12 +689,12 @@ bool ResultsPanel::exportPlot(Plot plot, const QString& path, bool overwrite,
         svg.setOutputDevice(&file);
         svg.setSize(size);
         svg.setViewBox(target);
-        svg.setTitle(view->chart()->title());
+        svg.setTitle(chart->title());
         svg.setDescription(tr("SpineLab results plot"));
         QPainter painter;
         if (!painter.begin(&svg))
             return fail(error, tr("Could not write \"%1\".").arg(path));
-        view->render(&painter, target, target);
+        chart->scene()->render(&painter, target, source);
         painter.end();
     } else {
         const qreal dpr = 2.0; // print-quality raster
@@ -684,7 +703,7 @@ bool ResultsPanel::exportPlot(Plot plot, const QString& path, bool overwrite,
         image.fill(Qt::white);
         QPainter painter(&image);
         painter.setRenderHint(QPainter::Antialiasing);
-        view->render(&painter, target, target);
+        chart->scene()->render(&painter, target, source);
         painter.end();
         QImageWriter writer(&file, "png");
         if (!writer.write(image))

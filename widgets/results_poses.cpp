@@ -49,6 +49,16 @@ Eigen::Isometry3d magnifiedPose(const Eigen::Isometry3d& X0, const Eigen::Isomet
     return X;
 }
 
+std::vector<bool> levelsInResults(const engine::SpineAnatomy& anatomy,
+                                  const engine::SpineResults& results) {
+    const auto map = byName(results);
+    std::vector<bool> out;
+    out.reserve(anatomy.vertebrae.size());
+    for (const engine::Vertebra& v : anatomy.vertebrae)
+        out.push_back(map.count(v.name) > 0);
+    return out;
+}
+
 std::vector<double> levelDisplacements(const engine::SpineAnatomy& anatomy,
                                        const engine::SpineResults& results) {
     const auto map = byName(results);

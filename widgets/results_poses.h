@@ -23,6 +23,10 @@ std::vector<Eigen::Isometry3d> deformedLevelPoses(const engine::SpineAnatomy& an
 Eigen::Isometry3d magnifiedPose(const Eigen::Isometry3d& X0, const Eigen::Isometry3d& X1,
                                 double scale);
 
+/// Per level of `anatomy`: whether it is in the results (a body of the FE model).
+std::vector<bool> levelsInResults(const engine::SpineAnatomy& anatomy,
+                                  const engine::SpineResults& results);
+
 /// |translation| (m) of each level of `anatomy` (same order); 0 for levels absent from the results.
 std::vector<double> levelDisplacements(const engine::SpineAnatomy& anatomy,
                                        const engine::SpineResults& results);

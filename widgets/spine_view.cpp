@@ -24,6 +24,7 @@
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
 #include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
@@ -181,8 +182,8 @@ vtkSmartPointer<vtkPolyData> placed(vtkPolyData* in, const Eigen::Vector3d& orig
 
 /// An arrow (mm) from `tail` along `dir` of `length`, with a head of fixed size.
 vtkSmartPointer<vtkPolyData> arrowMesh(const Eigen::Vector3d& tail, const Eigen::Vector3d& dir,
-                                       double length, double shaftRadius = 1.1,
-                                       double headLength = 8.0, double headRadius = 3.4) {
+                                       double length, double shaftRadius = 1.8,
+                                       double headLength = 12.0, double headRadius = 5.0) {
     const double L = std::max(length, 1e-6);
     const double head = std::min(headLength, 0.6 * L);
     vtkNew<vtkArrowSource> arrow;
@@ -256,7 +257,8 @@ std::vector<Eigen::Vector3d> arc(const Eigen::Vector3d& centre, const Eigen::Vec
 vtkSmartPointer<vtkActor> glyphActor(vtkPolyData* poly, const QColor& c) {
     auto a = makeActor(poly);
     setColor(a, c);
-    a->GetProperty()->SetAmbient(0.30);
+    a->GetProperty()->SetAmbient(0.55);
+    a->GetProperty()->SetDiffuse(0.65);
     a->GetProperty()->SetSpecular(0.30);
     return a;
 }
@@ -267,7 +269,7 @@ vtkSmartPointer<vtkBillboardTextActor3D> glyphLabel(const QString& text, const E
     label->SetInput(text.toUtf8().constData());
     label->SetPosition(p.x(), p.y(), p.z());
     vtkTextProperty* tp = label->GetTextProperty();
-    tp->SetFontSize(static_cast<int>(std::lround(15 * dpr)));
+    tp->SetFontSize(static_cast<int>(std::lround(17 * dpr)));
     tp->BoldOn();
     tp->SetColor(c.redF(), c.greenF(), c.blueF());
     tp->SetBackgroundColor(0.05, 0.06, 0.09);
@@ -489,7 +491,9 @@ void SpineView::clearScene() {
     m_landmarkActors.clear();
     m_discRestPoints.clear();
     m_discHeightWeights.clear();
+    m_discHiddenByResults.clear();
     m_deformedPoses.clear();
+    m_inModel.clear();
     m_displacement.clear();
     m_scalarBar->SetVisibility(false);
     m_propToSelection.clear();
@@ -637,8 +641,9 @@ void SpineView::setLandmarksVisible(bool visible) {
 
 void SpineView::setDiscsVisible(bool visible) {
     m_discsVisible = visible;
-    for (auto& a : m_discActors)
-        a->SetVisibility(visible);
+    for (std::size_t i = 0; i < m_discActors.size(); ++i)
+        m_discActors[i]->SetVisibility(
+            visible && !(i < m_discHiddenByResults.size() && m_discHiddenByResults[i]));
     requestRender();
 }
 
@@ -737,6 +742,11 @@ void SpineView::visibleBounds(double bounds[6]) const {
         grow(a);
     for (const auto& a : m_discActors)
         grow(a);
+    // Supports (e.g. the ground plate under a fixed pelvis) are part of the picture.
+    for (const auto& group : m_constraintProps)
+        for (const auto& p : group)
+            if (auto* a = vtkActor::SafeDownCast(p))
+                grow(a);
     if (bounds[0] > bounds[1]) {
         const double fallback[6] = {-100, 100, -100, 700, -100, 100};
         std::copy(std::begin(fallback), std::end(fallback), bounds);
@@ -826,8 +836,9 @@ SpineSelection SpineView::pickAt(int displayX, int displayY) {
 void SpineView::onClicked(int displayX, int displayY, Qt::MouseButton button) {
     if (button != Qt::LeftButton)
         return;
-    if (!m_propToLoad.empty() && m_picker->Pick(displayX, displayY, 0.0, renderer()) != 0) {
-        const auto it = m_propToLoad.find(m_picker->GetActor());
+    if (!m_propToLoad.empty() &&
+        m_glyphPicker->Pick(displayX, displayY, 0.0, glyphRenderer()) != 0) {
+        const auto it = m_propToLoad.find(m_glyphPicker->GetActor());
         if (it != m_propToLoad.end()) {
             emit loadGlyphPicked(it->second);
             return;
@@ -903,12 +914,70 @@ QColor SpineView::actorColor(vtkActor* actor) {
 
 // --- Boundary-condition and load glyphs -------------------------------------------------------
 
+vtkRenderer* SpineView::glyphRenderer() {
+    if (!m_glyphRenderer) {
+        // Supports and loads are drawn over the bones (as FE pre-processors do): an arrow into a
+        // body centre would otherwise be hidden inside the vertebra. Same camera, layer 1
+        // (created on first use, so views without glyphs render exactly as before).
+        m_glyphRenderer = vtkSmartPointer<vtkRenderer>::New();
+        m_glyphRenderer->SetLayer(1);
+        m_glyphRenderer->SetActiveCamera(renderer()->GetActiveCamera());
+        m_glyphRenderer->InteractiveOff();
+        m_glyphRenderer->SetUseFXAA(false);
+        if (renderWindow()->GetNumberOfLayers() < 2)
+            renderWindow()->SetNumberOfLayers(2);
+        renderWindow()->AddRenderer(m_glyphRenderer);
+        vtkNew<vtkCallbackCommand> onStart;
+        onStart->SetCallback(&SpineView::onGlyphRenderStart);
+        onStart->SetClientData(this);
+        m_glyphRenderer->AddObserver(vtkCommand::StartEvent, onStart);
+        vtkNew<vtkCallbackCommand> onEnd;
+        onEnd->SetCallback(&SpineView::onGlyphRenderEnd);
+        onEnd->SetClientData(this);
+        m_glyphRenderer->AddObserver(vtkCommand::EndEvent, onEnd);
+        m_glyphPicker = vtkSmartPointer<vtkCellPicker>::New();
+        m_glyphPicker->SetTolerance(0.002);
+        m_glyphPicker->PickFromListOn();
+    }
+    return m_glyphRenderer;
+}
+
+void SpineView::onGlyphRenderStart(vtkObject*, unsigned long, void* clientData, void*) {
+    // The shared camera's clipping range fits the bones: widen it to the glyphs for this layer.
+    auto* self = static_cast<SpineView*>(clientData);
+    vtkCamera* cam = self->m_glyphRenderer->GetActiveCamera();
+    cam->GetClippingRange(self->m_savedClipping.data());
+    double b[6];
+    self->m_glyphRenderer->ComputeVisiblePropBounds(b);
+    if (b[0] > b[1])
+        return;
+    double pos[3];
+    double dop[3];
+    cam->GetPosition(pos);
+    cam->GetDirectionOfProjection(dop);
+    double nearest = self->m_savedClipping[0];
+    double farthest = self->m_savedClipping[1];
+    for (int i = 0; i < 8; ++i) {
+        const double corner[3] = {b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4]};
+        const double d = (corner[0] - pos[0]) * dop[0] + (corner[1] - pos[1]) * dop[1] +
+                         (corner[2] - pos[2]) * dop[2];
+        nearest = std::min(nearest, d);
+        farthest = std::max(farthest, d);
+    }
+    cam->SetClippingRange(std::max(nearest * 0.9, 0.01 * farthest), farthest * 1.05);
+}
+
+void SpineView::onGlyphRenderEnd(vtkObject*, unsigned long, void* clientData, void*) {
+    auto* self = static_cast<SpineView*>(clientData);
+    self->m_glyphRenderer->GetActiveCamera()->SetClippingRange(self->m_savedClipping.data());
+}
+
 void SpineView::removeGlyphActors(std::vector<std::vector<vtkSmartPointer<vtkProp>>>& actors) {
     for (auto& group : actors)
         for (auto& p : group) {
-            renderer()->RemoveViewProp(p);
+            glyphRenderer()->RemoveViewProp(p);
             m_propToLoad.erase(p.Get());
-            m_picker->DeletePickList(p);
+            m_glyphPicker->DeletePickList(p);
         }
     actors.clear();
 }
@@ -955,69 +1024,66 @@ void SpineView::rebuildConstraintGlyphs() {
             group.push_back(a);
         };
         constexpr double kGap = 4.0;
-        constexpr double kCone = 11.0;
-        constexpr double kConeR = 5.0;
-        constexpr double kRing = 9.0;
+        constexpr double kCone = 16.0;
+        constexpr double kConeR = 7.0;
+        constexpr double kBar = 11.0;
+        constexpr double kRing = 12.0;
         if (g.fullyFixed()) {
-            // Fixed support: a plate under the level on a hatched block (ground).
+            // Fixed support (clamped): a plate under the level with the ground hatch below it.
             const double y0 = lo.y() - kGap;
-            const Eigen::Vector3d pLo(lo.x() - 6, y0 - 4, lo.z() - 6);
-            const Eigen::Vector3d pHi(hi.x() + 6, y0, hi.z() + 6);
+            const Eigen::Vector3d pLo(lo.x() - 8, y0 - 5, lo.z() - 8);
+            const Eigen::Vector3d pHi(hi.x() + 8, y0, hi.z() + 8);
             add(boxMesh(pLo, pHi), kSupportColor);
-            const double h = 14.0;
-            const Eigen::Vector3d bLo(pLo.x() + 3, y0 - 4 - h, pLo.z() + 3);
-            const Eigen::Vector3d bHi(pHi.x() - 3, y0 - 4, pHi.z() - 3);
-            add(boxMesh(bLo, bHi), kSupportColor.darker(135));
-            // Hatch: slanted bars on the four sides of the block.
             vtkNew<vtkAppendPolyData> hatch;
-            const double step = 9.0;
-            for (double z = bLo.z(); z + h <= bHi.z() + 1e-9; z += step)
-                for (double x : {bLo.x() - 0.6, bHi.x() + 0.6})
+            constexpr double kStep = 10.0;
+            constexpr double kDrop = 16.0;
+            const double yb = pLo.y();
+            for (double z = pLo.z() + kDrop; z <= pHi.z() + 1e-9; z += kStep)
+                for (double x : {pLo.x(), pHi.x()})
                     hatch->AddInputData(tubeMesh(
-                        {Eigen::Vector3d(x, bHi.y(), z), Eigen::Vector3d(x, bLo.y(), z + h)}, 0.8));
-            for (double x = bLo.x(); x + h <= bHi.x() + 1e-9; x += step)
-                for (double z : {bLo.z() - 0.6, bHi.z() + 0.6})
+                        {Eigen::Vector3d(x, yb, z), Eigen::Vector3d(x, yb - kDrop, z - kDrop)},
+                        1.4));
+            for (double x = pLo.x() + kDrop; x <= pHi.x() + 1e-9; x += kStep)
+                for (double z : {pLo.z(), pHi.z()})
                     hatch->AddInputData(tubeMesh(
-                        {Eigen::Vector3d(x, bHi.y(), z), Eigen::Vector3d(x + h, bLo.y(), z)}, 0.8));
+                        {Eigen::Vector3d(x, yb, z), Eigen::Vector3d(x - kDrop, yb - kDrop, z)},
+                        1.4));
             hatch->Update();
-            add(hatch->GetOutput(), kSupportDarkColor);
+            add(hatch->GetOutput(), kSupportColor.lighter(150));
         } else {
-            // One station per world axis: X in front of the body, Z on the right, Y in front
-            // and pointing down. A fixed translation: a cone pointing at the bone on a bar
-            // (roller support); a fixed rotation: a ring about that axis at the station.
+            // One station per world axis, outside the bone: X behind the posterior elements
+            // (pointing anteriorly), Y beside it (pointing down), Z on the right side. A fixed
+            // translation: a cone pointing at the bone on a cross bar (roller support); a fixed
+            // rotation: a ring about that axis at the station.
             const std::array<Eigen::Vector3d, 3> axes{
                 Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
-            const double front = std::max(c.x() + halfDepth, c.x()) + kGap;
+            const double back = std::min(lo.x(), c.x() - halfDepth) - kGap;
             const std::array<Eigen::Vector3d, 3> tips{
-                Eigen::Vector3d(front, c.y(), c.z()),
-                Eigen::Vector3d(front + kCone + 2 * kConeR, c.y() - 0.5 * kCone, c.z()),
+                Eigen::Vector3d(back, c.y(), c.z()),
+                Eigen::Vector3d(back - kCone - 2.5 * kConeR, c.y() - 0.5 * kCone, c.z()),
                 Eigen::Vector3d(c.x(), c.y(), hi.z() + kGap)};
-            for (int k = 0; k < 3; ++k) {
-                const Eigen::Vector3d toward = k == 1 ? Eigen::Vector3d(-axes[1]) : -axes[k];
-                // The cone's tip touches the station point; it points along `toward`.
-                const Eigen::Vector3d base = tips[static_cast<std::size_t>(k)] - toward * kCone;
-                if (g.fixed[static_cast<std::size_t>(k)]) {
-                    add(coneMesh(tips[static_cast<std::size_t>(k)], toward, kCone, kConeR),
-                        kSupportColor);
+            const std::array<Eigen::Vector3d, 3> towards{
+                Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ()};
+            for (std::size_t k = 0; k < 3; ++k) {
+                const Eigen::Vector3d& toward = towards[k];
+                const Eigen::Vector3d base = tips[k] - toward * kCone;
+                if (g.fixed[k]) {
+                    add(coneMesh(tips[k], toward, kCone, kConeR), kSupportColor);
                     const Eigen::Vector3d side = perpendicular(toward);
                     const Eigen::Vector3d side2 = toward.cross(side);
-                    const Eigen::Vector3d b0 = base - toward * 1.2;
-                    add(tubeMesh({b0 - side * 8.0 - side2 * 0.0, b0 + side * 8.0}, 1.3),
-                        kSupportDarkColor);
-                    add(tubeMesh({b0 - side2 * 8.0, b0 + side2 * 8.0}, 1.3), kSupportDarkColor);
+                    const Eigen::Vector3d b0 = base - toward * 1.8;
+                    add(tubeMesh({b0 - side * kBar, b0 + side * kBar}, 1.7), kSupportDarkColor);
+                    add(tubeMesh({b0 - side2 * kBar, b0 + side2 * kBar}, 1.7), kSupportDarkColor);
                 }
-                if (g.fixed[static_cast<std::size_t>(k + 3)]) {
-                    const Eigen::Vector3d mid =
-                        tips[static_cast<std::size_t>(k)] - toward * 0.5 * kCone;
-                    add(tubeMesh(arc(mid, axes[static_cast<std::size_t>(k)], kRing, 0,
-                                     2 * std::numbers::pi),
-                                 1.2),
-                        kSupportDarkColor.lighter(170));
+                if (g.fixed[k + 3]) {
+                    const Eigen::Vector3d mid = tips[k] - toward * 0.5 * kCone;
+                    add(tubeMesh(arc(mid, axes[k], kRing, 0, 2 * std::numbers::pi), 1.7),
+                        kSupportDarkColor.lighter(190));
                 }
             }
         }
         for (auto& p : group)
-            renderer()->AddViewProp(p);
+            glyphRenderer()->AddViewProp(p);
         m_constraintProps.push_back(std::move(group));
     }
     applyPoses();
@@ -1071,15 +1137,16 @@ void SpineView::rebuildLoadGlyphs() {
 void SpineView::rebuildLoadGlyph(int index) {
     auto& group = m_loadProps[static_cast<std::size_t>(index)];
     for (auto& p : group) {
-        renderer()->RemoveViewProp(p);
+        glyphRenderer()->RemoveViewProp(p);
         m_propToLoad.erase(p.Get());
-        m_picker->DeletePickList(p);
+        m_glyphPicker->DeletePickList(p);
     }
     group.clear();
     const LoadGlyph& g = m_loadGlyphs[static_cast<std::size_t>(index)];
     const double magnitude = g.vector.norm();
     if (!(magnitude > 0) || !g.point_W.allFinite())
         return;
+    glyphRenderer(); // creates the glyph layer and its picker on first use
     const Eigen::Vector3d P = g.point_W * kMmPerM;
     const Eigen::Vector3d dir = g.vector / magnitude;
     const double dpr = devicePixelRatioF();
@@ -1087,7 +1154,7 @@ void SpineView::rebuildLoadGlyph(int index) {
     const QColor col = g.selected ? kSelectedLoadColor : (force ? kForceColor : kMomentColor);
     auto addPickable = [&](vtkPolyData* poly) {
         auto a = glyphActor(poly, col);
-        m_picker->AddPickList(a);
+        m_glyphPicker->AddPickList(a);
         m_propToLoad[a.Get()] = index;
         group.push_back(a);
     };
@@ -1105,27 +1172,28 @@ void SpineView::rebuildLoadGlyph(int index) {
             s->Update();
             addPickable(s->GetOutput());
         }
-        const Eigen::Vector3d labelAt = tail - dir * 8.0;
+        const Eigen::Vector3d labelAt =
+            tail - dir * 12.0 + Eigen::Vector3d::UnitY() * (std::abs(dir.y()) < 0.7 ? 9.0 : 0.0);
         m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
         group.push_back(glyphLabel(magnitudeText(magnitude, tr("N")), labelAt, col, dpr));
     } else {
         // Curved arrow (right-hand sense about the moment vector) and a double-headed axis.
-        constexpr double kR = 13.0;
+        constexpr double kR = 18.0;
         const double a1 = 1.5 * std::numbers::pi;
-        addPickable(tubeMesh(arc(P, dir, kR, 0.0, a1 - 0.35), 1.1));
-        const std::vector<Eigen::Vector3d> end = arc(P, dir, kR, a1 - 0.35, a1, 1);
+        addPickable(tubeMesh(arc(P, dir, kR, 0.0, a1 - 0.45), 1.7));
+        const std::vector<Eigen::Vector3d> end = arc(P, dir, kR, a1 - 0.45, a1, 1);
         const Eigen::Vector3d tangent = (end[1] - end[0]).normalized();
-        addPickable(coneMesh(end[1], tangent, 7.0, 3.2));
+        addPickable(coneMesh(end[1], tangent, 10.0, 4.6));
         const double axisLen = 2.2 * kR;
         const Eigen::Vector3d a0 = P - dir * 0.4 * kR;
-        addPickable(arrowMesh(a0, dir, axisLen, 0.8, 6.0, 2.6));
-        addPickable(coneMesh(a0 + dir * (axisLen - 5.0), dir, 6.0, 2.6));
+        addPickable(arrowMesh(a0, dir, axisLen, 1.2, 8.0, 3.6));
+        addPickable(coneMesh(a0 + dir * (axisLen - 7.0), dir, 8.0, 3.6));
         const Eigen::Vector3d labelAt = P + dir * (axisLen + 4.0);
         m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
         group.push_back(glyphLabel(magnitudeText(magnitude, tr("N·m")), labelAt, col, dpr));
     }
     for (auto& p : group)
-        renderer()->AddViewProp(p);
+        glyphRenderer()->AddViewProp(p);
 }
 
 std::vector<vtkActor*> SpineView::constraintGlyphActors(int index) const {
@@ -1241,9 +1309,10 @@ Eigen::Isometry3d SpineView::displayedPose(int level) const {
 }
 
 void SpineView::setDeformedPoses(const std::vector<Eigen::Isometry3d>& X_WV, double scale,
-                                 bool showGhost) {
+                                 bool showGhost, const std::vector<bool>& inModel) {
     m_deformedPoses =
         X_WV.size() == m_spine.vertebrae.size() ? X_WV : std::vector<Eigen::Isometry3d>{};
+    m_inModel = inModel.size() == m_spine.vertebrae.size() ? inModel : std::vector<bool>{};
     m_deformScale = std::isfinite(scale) ? scale : 1.0;
     m_ghostVisible = showGhost && !m_deformedPoses.empty();
     applyPoses();
@@ -1257,6 +1326,8 @@ void SpineView::applyPoses() {
     for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Isometry3d X = displayedPose(static_cast<int>(i));
         m_levelActors[i]->SetUserMatrix(toVtkMatrix(X));
+        const bool faded = isDeformed() && !m_inModel.empty() && !m_inModel[i];
+        m_levelActors[i]->GetProperty()->SetOpacity(faded ? 0.35 : 1.0);
         motion[i] = X * m_spine.vertebrae[i].X_WV.inverse();
         const auto relative = toVtkMatrix(motion[i]);
         for (std::size_t k = 0; k < 5; ++k) {
@@ -1269,7 +1340,17 @@ void SpineView::applyPoses() {
     for (std::size_t i = 0; i < m_discActors.size() && i < m_discRestPoints.size(); ++i) {
         vtkPolyData* poly = vtkPolyData::SafeDownCast(m_discActors[i]->GetMapper()->GetInput());
         vtkPoints* rest = m_discRestPoints[i];
+        if (rest == nullptr || poly == nullptr) // no mesh (the C1-C2 joint)
+            continue;
         const engine::Disc& d = m_spine.discs[i];
+        m_discHiddenByResults.resize(m_discActors.size(), false);
+        const bool outside = isDeformed() && !m_inModel.empty() && d.upper >= 0 && d.lower >= 0 &&
+                             (!m_inModel[static_cast<std::size_t>(d.upper)] ||
+                              !m_inModel[static_cast<std::size_t>(d.lower)]);
+        if (outside != m_discHiddenByResults[i]) {
+            m_discHiddenByResults[i] = outside;
+            m_discActors[i]->SetVisibility(!outside && m_discsVisible);
+        }
         if (!isDeformed() || d.upper < 0 || d.lower < 0 || static_cast<std::size_t>(d.upper) >= n ||
             static_cast<std::size_t>(d.lower) >= n) {
             if (poly->GetPoints() != rest) {
@@ -1330,6 +1411,11 @@ void SpineView::rebuildGhost() {
     for (auto& a : m_ghostActors)
         ren->RemoveActor(a);
     m_ghostActors.clear();
+    // Translucent ghost behind opaque bones: depth peeling sorts it (on only while shown, so the
+    // opaque scene renders as before).
+    ren->SetUseDepthPeeling(m_ghostVisible);
+    ren->SetMaximumNumberOfPeels(6);
+    ren->SetOcclusionRatio(0.05);
     if (!m_ghostVisible)
         return;
     auto ghostOf = [](vtkPolyData* poly) {
@@ -1349,7 +1435,7 @@ void SpineView::rebuildGhost() {
         m_ghostActors.push_back(a);
     }
     for (std::size_t i = 0; i < m_discActors.size() && i < m_discRestPoints.size(); ++i) {
-        if (!m_discActors[i]->GetVisibility())
+        if (!m_discActors[i]->GetVisibility() || m_discRestPoints[i] == nullptr)
             continue;
         vtkNew<vtkPolyData> rest;
         rest->ShallowCopy(m_discActors[i]->GetMapper()->GetInput());

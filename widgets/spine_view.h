@@ -26,6 +26,7 @@ class vtkCellPicker;
 class vtkOrientationMarkerWidget;
 class vtkPoints;
 class vtkProp;
+class vtkRenderer;
 class vtkScalarBarActor;
 class vtkLookupTable;
 class vtkTextActor;
@@ -157,14 +158,20 @@ public:
     /// For tests and tools: the actors drawing constraint glyph `index` / load glyph `index`.
     std::vector<vtkActor*> constraintGlyphActors(int index) const;
     std::vector<vtkProp*> loadGlyphProps(int index) const;
+    /// The renderer (layer 1, same camera) the glyphs are drawn in, over the bones.
+    vtkRenderer* glyphRenderer();
 
     // --- Results ---
 
     /// Shows the spine deformed: X_WV per level (m, world; empty = undeformed), magnified
     /// (origin X0 + scale (X - X0), rotation exp(scale log(R R0^T)) R0), discs re-drawn between
     /// the moved bodies (each disc vertex blends the motions of its upper and lower vertebrae by
-    /// its height), and the initial spine as a translucent grey ghost if showGhost.
-    void setDeformedPoses(const std::vector<Eigen::Isometry3d>& X_WV, double scale, bool showGhost);
+    /// its height), and the initial spine as a translucent grey ghost if showGhost. `inModel`
+    /// (per level, optional, see levelsInResults()): levels outside the FE model (e.g. cervical
+    /// levels above its top) are drawn faded while deformed, and the discs that join them to the
+    /// model are hidden (their deformation is unknown).
+    void setDeformedPoses(const std::vector<Eigen::Isometry3d>& X_WV, double scale, bool showGhost,
+                          const std::vector<bool>& inModel = {});
     bool isDeformed() const { return !m_deformedPoses.empty(); }
     /// The pose a level is drawn at (m), after magnification.
     Eigen::Isometry3d displayedPose(int level) const;
@@ -203,6 +210,8 @@ private:
     void applyPoses();
     void rebuildGhost();
     Eigen::Vector3d dragPoint(const QPointF& widgetPos) const;
+    static void onGlyphRenderStart(vtkObject*, unsigned long, void* clientData, void*);
+    static void onGlyphRenderEnd(vtkObject*, unsigned long, void* clientData, void*);
     void clearScene();
     void buildLegend();
     void applyColors();
@@ -235,12 +244,17 @@ private:
     std::vector<std::vector<vtkSmartPointer<vtkProp>>> m_loadProps;       ///< per glyph
     std::vector<Eigen::Vector3d> m_loadLabelBase; ///< per load glyph, mm (initial configuration)
     std::unordered_map<vtkProp*, int> m_propToLoad;
+    vtkSmartPointer<vtkRenderer> m_glyphRenderer;
+    vtkSmartPointer<vtkCellPicker> m_glyphPicker;
+    std::array<double, 2> m_savedClipping{0.1, 1000.0};
     double m_forceScaleMmPerN = 1.0;
     int m_dragIndex = -1;
     Eigen::Vector3d m_dragPlanePoint = Eigen::Vector3d::Zero(); ///< mm, the tail at the press
     Eigen::Vector3d m_dragOffset = Eigen::Vector3d::Zero();     ///< mm, tail - mouse at the press
 
     std::vector<Eigen::Isometry3d> m_deformedPoses; ///< per level, as given (m)
+    std::vector<bool> m_inModel;                    ///< per level (empty: all)
+    std::vector<bool> m_discHiddenByResults;        ///< per disc
     double m_deformScale = 1.0;
     bool m_ghostVisible = false;
     std::vector<vtkSmartPointer<vtkPoints>> m_discRestPoints; ///< per disc, mm (world)

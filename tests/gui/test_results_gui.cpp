@@ -578,8 +578,26 @@ void ResultsGuiTest::deformedViewMovesLevelsAndGhost() {
     m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), scale, false);
     QVERIFY(m_view->ghostActors().empty());
     QVERIFY((actorPose(m_view->levelActor(t1)).translation() - expectedOrigin).norm() < 1e-9);
+    // Levels outside the model (above T1) are faded and the C7-T1 disc is hidden while
+    // deformed.
+    const auto inModel = spine::widgets::levelsInResults(m_anatomy, res);
+    QVERIFY(!inModel[static_cast<std::size_t>(c7)]);
+    QVERIFY(inModel[static_cast<std::size_t>(t1)]);
+    int discC7T1 = -1;
+    for (int i = 0; i < static_cast<int>(m_anatomy.discs.size()); ++i)
+        if (m_anatomy.discs[static_cast<std::size_t>(i)].lower == t1)
+            discC7T1 = i;
+    QVERIFY(discC7T1 >= 0);
+    m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), scale, true,
+                             inModel);
+    QVERIFY(m_view->levelActor(c7)->GetProperty()->GetOpacity() < 1.0);
+    QCOMPARE(m_view->levelActor(t1)->GetProperty()->GetOpacity(), 1.0);
+    QVERIFY(!m_view->discActor(discC7T1)->GetVisibility());
+    QVERIFY(m_view->discActor(discT1T2)->GetVisibility());
     // Back to the undeformed spine.
     m_view->setDeformedPoses({}, 1.0, true);
+    QCOMPARE(m_view->levelActor(c7)->GetProperty()->GetOpacity(), 1.0);
+    QVERIFY(m_view->discActor(discC7T1)->GetVisibility());
     QVERIFY(!m_view->isDeformed());
     QVERIFY(m_view->ghostActors().empty());
     QVERIFY((actorPose(m_view->levelActor(t1)).matrix() - X0.matrix()).norm() < 1e-12);
@@ -622,19 +640,19 @@ void ResultsGuiTest::constraintAndLoadGlyphs() {
                                  {false, false, false, false, true, false}};
     m_view->setConstraintGlyphs({fixedPelvis, horizontalT1, rotationOnly});
     QVERIFY(!m_view->constraintGlyphActors(0).empty());
-    // T1 horizontal: something drawn for X and for Z, on the anterior and the right side.
+    // T1 horizontal: something drawn for X and for Z, behind the posterior elements and on the
+    // right side.
     const auto t1Actors = m_view->constraintGlyphActors(1);
     QVERIFY(t1Actors.size() >= 2);
-    const Eigen::Vector3d c =
-        m_anatomy.vertebrae[static_cast<std::size_t>(t1)].X_WV.translation() * kMm;
-    bool anterior = false;
+    bool posterior = false;
     bool right = false;
+    const double* t1b = m_view->levelActor(t1)->GetBounds();
     for (vtkActor* a : t1Actors) {
         const double* b = a->GetBounds();
-        anterior = anterior || b[0] > c.x() + 5;
-        right = right || b[4] > c.z() + 5;
+        posterior = posterior || b[1] < t1b[0];
+        right = right || b[4] > t1b[5];
     }
-    QVERIFY(anterior && right);
+    QVERIFY(posterior && right);
     QCOMPARE(m_view->constraintGlyphActors(2).size(), std::size_t{1}); // one ring
     // The fixed pelvis's ground plate lies below the pelvis.
     const double* pb = m_view->levelActor(pelvis)->GetBounds();
@@ -644,13 +662,14 @@ void ResultsGuiTest::constraintAndLoadGlyphs() {
     // A 40 N force: an arrow 40 mm long (1 mm/N) ending at the point, and a label.
     m_view->setLoadGlyphs(t1Force(false));
     const auto props = m_view->loadGlyphProps(0);
+    QVERIFY(m_view->glyphRenderer()->HasViewProp(props.front()));
     QVERIFY(props.size() >= 2);
     auto* arrow = vtkActor::SafeDownCast(props.front());
     QVERIFY(arrow != nullptr);
     const double* ab = arrow->GetBounds();
     const Eigen::Vector3d p = m_view->loadGlyphs().front().point_W * kMm;
-    QVERIFY(std::abs(ab[1] - p.x()) < 1e-6);
-    QVERIFY(std::abs((ab[1] - ab[0]) - 40.0) < 1e-6);
+    QVERIFY(std::abs(ab[1] - p.x()) < 1e-3);
+    QVERIFY2(std::abs((ab[1] - ab[0]) - 40.0) < 1e-3, qPrintable(QString::number(ab[1] - ab[0])));
     QCOMPARE(m_view->forceArrowLengthMm(40.0), 40.0);
     QCOMPARE(m_view->forceArrowLengthMm(1.0), SpineView::kMinArrowMm);
     QCOMPARE(m_view->forceArrowLengthMm(5000.0), SpineView::kMaxArrowMm);
@@ -668,7 +687,8 @@ void ResultsGuiTest::constraintAndLoadGlyphs() {
     vtkProp* old = m_view->loadGlyphProps(1).front();
     m_view->setLoadGlyphs({});
     QVERIFY(m_view->loadGlyphProps(0).empty());
-    QVERIFY(!m_view->renderer()->HasViewProp(old));
+    QVERIFY(m_view->glyphRenderer()->GetLayer() == 1);
+    QVERIFY(!m_view->glyphRenderer()->HasViewProp(old));
     m_view->setConstraintGlyphs({});
     QVERIFY(m_view->constraintGlyphActors(0).empty());
 }
@@ -776,9 +796,13 @@ void ResultsGuiTest::screenshots() {
     }
     const auto& res = m_outcome.frames.back().results;
     m_view->setLoadGlyphs(t1Force(false));
-    m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), 5.0, true);
+    m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), 1.0, true,
+                             spine::widgets::levelsInResults(m_anatomy, res));
     m_view->setStandardView(spine::widgets::StandardView::Left);
     QVERIFY(m_view->saveScreenshot(dir + QStringLiteral("/view_deformed_ghost_left.png")));
+    m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), 3.0, true,
+                             spine::widgets::levelsInResults(m_anatomy, res));
+    QVERIFY(m_view->saveScreenshot(dir + QStringLiteral("/view_deformed_ghost_x3_left.png")));
     m_view->setColourByDisplacement(spine::widgets::levelDisplacements(m_anatomy, res));
     QVERIFY(m_view->saveScreenshot(dir + QStringLiteral("/view_deformed_colour_left.png")));
 

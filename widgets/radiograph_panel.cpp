@@ -140,6 +140,7 @@ RadiographPanel::RadiographPanel(SpecEditor* editor, QWidget* parent)
 
     // Results: Cobb angles of the marks and the fit.
     auto* results = new QWidget;
+    results->setMinimumWidth(360);
     auto* rl = new QVBoxLayout(results);
     rl->setContentsMargins(0, 0, 0, 0);
     auto* cobbBox = new QGroupBox(tr("Cobb angles from the marks"));

@@ -60,7 +60,9 @@ ScanImportDialog::ScanImportDialog(SpecEditor* editor, QWidget* parent)
             setFile(path);
     });
     fileRow->addWidget(browse);
-    form->addRow(tr("&File:"), fileRow);
+    auto* fileLabel = new QLabel(tr("&File:"));
+    fileLabel->setBuddy(m_file);
+    form->addRow(fileLabel, fileRow);
     m_level = new QComboBox;
     m_level->setObjectName(QStringLiteral("scanLevel"));
     for (const auto& v : editor->anatomy().vertebrae)
@@ -77,6 +79,7 @@ ScanImportDialog::ScanImportDialog(SpecEditor* editor, QWidget* parent)
     form->addRow(tr("File &units:"), m_units);
     m_unitsLabel = new QLabel(tr("Read the file to see its size and units."));
     m_unitsLabel->setWordWrap(true);
+    m_unitsLabel->setTextFormat(Qt::RichText);
     form->addRow(QString(), m_unitsLabel);
     layout->addLayout(form);
 
@@ -95,6 +98,7 @@ ScanImportDialog::ScanImportDialog(SpecEditor* editor, QWidget* parent)
     m_report = new QLabel(tr("—"));
     m_report->setObjectName(QStringLiteral("scanReport"));
     m_report->setWordWrap(true);
+    m_report->setTextFormat(Qt::RichText);
     m_report->setTextInteractionFlags(Qt::TextSelectableByMouse);
     rl->addWidget(m_report);
     layout->addWidget(reportBox);
@@ -104,6 +108,7 @@ ScanImportDialog::ScanImportDialog(SpecEditor* editor, QWidget* parent)
     m_registration = new QLabel(tr("—"));
     m_registration->setObjectName(QStringLiteral("scanRegistration"));
     m_registration->setWordWrap(true);
+    m_registration->setTextFormat(Qt::RichText);
     m_registration->setTextInteractionFlags(Qt::TextSelectableByMouse);
     gl->addWidget(m_registration);
     m_changes = new QTableWidget(0, 3);
@@ -137,7 +142,7 @@ ScanImportDialog::ScanImportDialog(SpecEditor* editor, QWidget* parent)
     });
     connect(m_units, &QComboBox::currentIndexChanged, this, [this] { invalidate(); });
     m_apply->setEnabled(false);
-    resize(640, 620);
+    resize(660, 700);
 }
 
 void ScanImportDialog::setFile(const QString& path) {

@@ -251,8 +251,13 @@ void RadiographGuiTest::markedRadiographsGiveKnownCobbAndFit() {
     qInfo("[figures] fitted vertebra centres within %.2f mm of the known spine", worst * 1e3);
     QVERIFY(worst < 2e-3);
     QVERIFY(panel->fitLabel()->text().contains(QStringLiteral("17 vertebrae fitted")));
+    panel->imageView(Side::Coronal)->fitImage();
+    panel->imageView(Side::Sagittal)->fitImage();
+    QCoreApplication::processEvents();
     panel->grab().save(shotPath(QStringLiteral("radiograph_panel.png")));
-    w.window->grab().save(shotPath(QStringLiteral("radiograph_main_window.png")));
+    panel->imageView(Side::Coronal)->showAt({375, 700}, 1.0);
+    QCoreApplication::processEvents();
+    panel->grab().save(shotPath(QStringLiteral("radiograph_panel_zoomed.png")));
 
     // Apply: one undoable edit; the patient's spine now has the known curves.
     QVERIFY(panel->applyButton()->isEnabled());
@@ -265,6 +270,8 @@ void RadiographGuiTest::markedRadiographsGiveKnownCobbAndFit() {
         main = std::max(main, m.cobb);
     qInfo("[figures] patient after Apply: largest coronal curve %.2f deg (known 35)", main / kDeg);
     QVERIFY(std::abs(main - largest) < 2 * kDeg);
+    QCoreApplication::processEvents();
+    w.window->grab().save(shotPath(QStringLiteral("radiograph_applied_window.png")));
     w.window->document()->undoStack()->undo();
     QCOMPARE(eng::specToJson(w.window->document()->spec()), before);
 }
@@ -384,6 +391,7 @@ void RadiographGuiTest::scannedVertebraImportAppliesOneUndoableEdit() {
     QVERIFY2(dialog.registerScan(), qPrintable(dialog.lastMessage()));
     QVERIFY(dialog.changesTable()->rowCount() > 0);
     QVERIFY(dialog.applyButton()->isEnabled());
+    QCoreApplication::processEvents();
     dialog.grab().save(shotPath(QStringLiteral("scan_import_dialog.png")));
     const double heightBefore = doc->spec().level("L3").dims.meanBodyHeight();
     QVERIFY2(dialog.apply(), qPrintable(dialog.lastMessage()));

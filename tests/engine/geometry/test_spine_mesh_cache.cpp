@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <set>
 #include <string>
 
@@ -152,4 +154,26 @@ TEST(SpineMeshCache, AReplacementSurfaceIsShownInsteadOfTheTemplate) {
     cache.setLevelReplacement("L4", nullptr);
     expectEqualsFresh(cache.update(spine), spine, "replacement removed");
     EXPECT_EQ(levelNames(spine, cache.regeneratedLevels()), std::set<std::string>{"L4"});
+}
+
+TEST(SpineMeshCache, RemeshingOneLevelCostsAFractionOfTheWholeSpine) {
+    // At the display resolution SpineView uses (MeshResolution{}).
+    const SpineSpec base = defaultSpineSpec();
+    SpineMeshCache cache;
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    cache.update(buildSpine(base));
+    const auto t1 = Clock::now();
+    const SpineAnatomy edit =
+        buildSpine(edited(base, "L3", &VertebraDimensions::pedicleWidth, 1.2));
+    const auto t2 = Clock::now();
+    cache.update(edit);
+    const auto t3 = Clock::now();
+    const double all = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    const double one = std::chrono::duration<double, std::milli>(t3 - t2).count();
+    std::printf("[figures] meshes of the whole spine %.0f ms; after an L3 edit %.0f ms (%zu level "
+                "re-meshed)\n",
+                all, one, cache.regeneratedLevels().size());
+    EXPECT_EQ(cache.regeneratedLevels().size(), 1u);
+    EXPECT_LT(one * 5, all);
 }

@@ -480,8 +480,7 @@ void ResultsPanel::updateTranslationPlot() {
     const Component comp = plotComponent();
     const QString compName = m_component->currentText();
     chart->setTitle(
-        tr("Translation %1 versus %2")
-            .arg(compName, hasResults() ? appliedLoadTitle() : tr("Applied force (N)")));
+        tr("Translation %1 of the chosen vertebrae versus the applied load").arg(compName));
     auto* ax = new QValueAxis;
     ax->setTitleText(hasResults() ? appliedLoadTitle() : tr("Applied force (N)"));
     ax->setLabelFormat(QStringLiteral("%.0f"));

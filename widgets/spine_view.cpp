@@ -407,11 +407,11 @@ SpineView::SpineView(QWidget* parent) : VtkViewWidget(parent) {
     m_lut->Build();
     m_scalarBar = vtkSmartPointer<vtkScalarBarActor>::New();
     m_scalarBar->SetLookupTable(m_lut);
-    m_scalarBar->SetTitle(tr("Displacement (mm)").toUtf8().constData());
+    m_scalarBar->SetTitle(tr("Displacement\n(mm)").toUtf8().constData());
     m_scalarBar->SetNumberOfLabels(5);
     m_scalarBar->SetLabelFormat("%.1f");
     m_scalarBar->SetMaximumWidthInPixels(90);
-    m_scalarBar->SetPosition(0.88, 0.25);
+    m_scalarBar->SetPosition(0.85, 0.25);
     m_scalarBar->SetWidth(0.1);
     m_scalarBar->SetHeight(0.5);
     m_scalarBar->UnconstrainedFontSizeOn();
@@ -603,7 +603,8 @@ void SpineView::applyColors() {
         const bool selected = m_selection == SpineSelection::level(static_cast<int>(i));
         const bool hovered = !selected && m_hover == SpineSelection::level(static_cast<int>(i));
         QColor c = selected ? highlightColor() : regionColor(m_spine.vertebrae[i].region);
-        if (!selected && i < m_displacement.size())
+        const bool outside = isDeformed() && i < m_inModel.size() && !m_inModel[i];
+        if (!selected && !outside && i < m_displacement.size())
             c = displacementColor(m_displacement[i]);
         vtkActor* a = m_levelActors[i];
         setColor(a, c);
@@ -1188,7 +1189,7 @@ void SpineView::rebuildLoadGlyph(int index) {
         const Eigen::Vector3d a0 = P - dir * 0.4 * kR;
         addPickable(arrowMesh(a0, dir, axisLen, 1.2, 8.0, 3.6));
         addPickable(coneMesh(a0 + dir * (axisLen - 7.0), dir, 8.0, 3.6));
-        const Eigen::Vector3d labelAt = P + dir * (axisLen + 4.0);
+        const Eigen::Vector3d labelAt = P + dir * (axisLen + 4.0) + Eigen::Vector3d::UnitY() * 12.0;
         m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
         group.push_back(glyphLabel(magnitudeText(magnitude, tr("N·m")), labelAt, col, dpr));
     }
@@ -1317,6 +1318,7 @@ void SpineView::setDeformedPoses(const std::vector<Eigen::Isometry3d>& X_WV, dou
     m_ghostVisible = showGhost && !m_deformedPoses.empty();
     applyPoses();
     rebuildGhost();
+    applyColors();
     requestRender();
 }
 
@@ -1428,14 +1430,28 @@ void SpineView::rebuildGhost() {
         a->PickableOff();
         return a;
     };
+    // Only what moved has a ghost: a ghost on a level drawn where it was (the fixed pelvis, levels
+    // outside the model) would only fight with it for the same pixels.
+    std::vector<bool> moved(m_levelActors.size(), false);
     for (std::size_t i = 0; i < m_levelActors.size(); ++i) {
+        const Eigen::Isometry3d X = displayedPose(static_cast<int>(i));
+        const Eigen::Isometry3d& X0 = m_spine.vertebrae[i].X_WV;
+        constexpr double kMovedM = 2e-5;   // 0.02 mm
+        constexpr double kMovedRad = 3e-4; // 0.02 degree
+        moved[i] = (X.translation() - X0.translation()).norm() > kMovedM ||
+                   Eigen::AngleAxisd(X.linear() * X0.linear().transpose()).angle() > kMovedRad;
+        if (!moved[i])
+            continue;
         auto a = ghostOf(vtkPolyData::SafeDownCast(m_levelActors[i]->GetMapper()->GetInput()));
-        a->SetUserMatrix(toVtkMatrix(m_spine.vertebrae[i].X_WV));
+        a->SetUserMatrix(toVtkMatrix(X0));
         ren->AddActor(a);
         m_ghostActors.push_back(a);
     }
     for (std::size_t i = 0; i < m_discActors.size() && i < m_discRestPoints.size(); ++i) {
-        if (!m_discActors[i]->GetVisibility() || m_discRestPoints[i] == nullptr)
+        const engine::Disc& d = m_spine.discs[i];
+        const bool discMoved = (d.upper >= 0 && moved[static_cast<std::size_t>(d.upper)]) ||
+                               (d.lower >= 0 && moved[static_cast<std::size_t>(d.lower)]);
+        if (!m_discsVisible || m_discRestPoints[i] == nullptr || !discMoved)
             continue;
         vtkNew<vtkPolyData> rest;
         rest->ShallowCopy(m_discActors[i]->GetMapper()->GetInput());

@@ -569,12 +569,21 @@ void ResultsGuiTest::deformedViewMovesLevelsAndGhost() {
     QVERIFY(dDisc < scale * vt1->translation.x() * 1.1);
     (void)t2;
 
-    // Ghost: one translucent actor per level and per shown disc, at the initial poses.
+    // Ghost: a translucent actor at the initial pose of each level that moved (T1 among them),
+    // none for the fixed pelvis (it would sit exactly on the pelvis).
     const auto ghosts = m_view->ghostActors();
-    QVERIFY(ghosts.size() >= m_anatomy.vertebrae.size());
-    QVERIFY((actorPose(ghosts[static_cast<std::size_t>(t1)]).matrix() - X0.matrix()).norm() <
-            1e-12);
-    QVERIFY(ghosts.front()->GetProperty()->GetOpacity() < 0.5);
+    QVERIFY(!ghosts.empty());
+    auto ghostAt = [&ghosts](const Eigen::Isometry3d& X) {
+        return std::any_of(ghosts.begin(), ghosts.end(), [&X](vtkActor* a) {
+            return a->GetUserMatrix() != nullptr &&
+                   (actorPose(a).matrix() - X.matrix()).norm() < 1e-12;
+        });
+    };
+    QVERIFY(ghostAt(X0));
+    QVERIFY(
+        !ghostAt(m_anatomy.vertebrae[static_cast<std::size_t>(m_anatomy.indexOf("Pelvis"))].X_WV));
+    for (vtkActor* g : ghosts)
+        QVERIFY(g->GetProperty()->GetOpacity() < 0.5);
     m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), scale, false);
     QVERIFY(m_view->ghostActors().empty());
     QVERIFY((actorPose(m_view->levelActor(t1)).translation() - expectedOrigin).norm() < 1e-9);
@@ -625,6 +634,17 @@ void ResultsGuiTest::colourByDisplacementAndScalarBar() {
     QVERIFY2(c1.red() > 200 && c1.blue() < 80, qPrintable(c1.name()));
     QVERIFY2(cp.blue() > 200 && cp.red() < 80, qPrintable(cp.name()));
     QCOMPARE(c1, m_view->displacementColor(disp[static_cast<std::size_t>(t1)]));
+    // Levels outside the model (C1-C7 here) have no computed displacement: bone colour while the
+    // deformed spine is shown.
+    const int c7 = m_anatomy.indexOf("C7");
+    QCOMPARE(SpineView::actorColor(m_view->levelActor(c7)),
+             m_view->displacementColor(0.0)); // not yet told which levels are in the model
+    m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, res), 1.0, false,
+                             spine::widgets::levelsInResults(m_anatomy, res));
+    QCOMPARE(SpineView::actorColor(m_view->levelActor(c7)),
+             SpineView::regionColor(spine::engine::Region::Cervical));
+    QCOMPARE(SpineView::actorColor(m_view->levelActor(t1)), c1);
+    m_view->setDeformedPoses({}, 1.0, false);
     m_view->setColourByDisplacement({});
     QVERIFY(!m_view->scalarBar()->GetVisibility());
     QCOMPARE(SpineView::actorColor(m_view->levelActor(t1)), boneT1);

@@ -12,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFont>
 #include <QFormLayout>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
@@ -576,6 +577,10 @@ void ResultsPanel::updateDiscPlot() {
     ax->setLabelFormat(QStringLiteral("%.0f"));
     auto* ay = new QBarCategoryAxis;
     ay->setTitleText(tr("Disc"));
+    // Seventeen discs in a docked panel: small labels, so that each keeps its name.
+    QFont small = ay->labelsFont();
+    small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+    ay->setLabelsFont(small);
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
     if (r == nullptr || r->discs.empty()) {

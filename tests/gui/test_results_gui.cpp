@@ -826,6 +826,28 @@ void ResultsGuiTest::screenshots() {
     m_view->setColourByDisplacement(spine::widgets::levelDisplacements(m_anatomy, res));
     QVERIFY(m_view->saveScreenshot(dir + QStringLiteral("/view_deformed_colour_left.png")));
 
+    // The chapter's prone case (section 7.2): pelvis fixed, T1 held horizontally, 40 N press on the
+    // spinous process of T12, solved, deformed with the ghost (left view).
+    {
+        const auto prone = spine::engine::loadSpineCase(std::filesystem::path(SPINELAB_CASES_DIR) /
+                                                        "prone_t12_press.json");
+        const auto outcome = spine::engine::solveSpineCase(prone);
+        QVERIFY2(outcome.report.ok(), outcome.report.message.c_str());
+        const int t12 = m_anatomy.indexOf("T12");
+        LoadGlyph press;
+        press.level = t12;
+        press.point_W = m_anatomy.vertebrae[static_cast<std::size_t>(t12)].landmarksWorld().E;
+        press.vector = Eigen::Vector3d(40, 0, 0);
+        m_view->setColourByDisplacement({});
+        m_view->setDeformedPoses({}, 1.0, false);
+        m_view->setLoadGlyphs({press});
+        QVERIFY(m_view->saveScreenshot(dir + QStringLiteral("/view_prone_glyphs_left.png")));
+        const auto& r = outcome.frames.back().results;
+        m_view->setDeformedPoses(spine::widgets::deformedLevelPoses(m_anatomy, r), 1.0, true,
+                                 spine::widgets::levelsInResults(m_anatomy, r));
+        QVERIFY(m_view->saveScreenshot(dir + QStringLiteral("/view_prone_deformed_left.png")));
+    }
+
     m_panel->setResults(m_case, m_outcome);
     m_panel->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_panel.get()));

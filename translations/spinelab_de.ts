@@ -707,6 +707,18 @@ Wiederherstellen? (Wiederhergestellte Arbeit öffnet sich als ungespeichert; die
         <source>Force %1: %2 N (X %3, Y %4, Z %5)</source>
         <translation>Kraft %1: %2 N (X %3, Y %4, Z %5)</translation>
     </message>
+    <message>
+        <source>Click on the vertebra where force %1 acts (a click beside the spine cancels).</source>
+        <translation>Den Wirbel anklicken, an dem Kraft %1 angreift (ein Klick neben die Wirbelsäule bricht ab).</translation>
+    </message>
+    <message>
+        <source>Point picking cancelled.</source>
+        <translation>Punktauswahl abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Force %1 now acts on the surface of %2.</source>
+        <translation>Kraft %1 greift jetzt an der Oberfläche von %2 an.</translation>
+    </message>
 </context>
 <context>
     <name>spine::app::RadiographTools</name>

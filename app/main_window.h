@@ -193,6 +193,7 @@ private:
     std::shared_ptr<const engine::CaseOutcome> m_lastOutcome;
     std::shared_ptr<const engine::SpineCase> m_lastSolvedCase;
     int m_dragGesture = 0;
+    int m_pickingLoadRow = -1; ///< Loads > Pick Point: the force row waiting for a click
     widgets::ResultsPanel* m_resultsPanel = nullptr;
     int m_resultsFrame = 0;
     double m_resultsScale = 1.0;

@@ -35,7 +35,8 @@ void MainWindow::createResultsTools() {
             std::clamp(m_resultsFrame, 0, static_cast<int>(m_lastOutcome->frames.size()) - 1);
         const engine::SpineResults& r = m_lastOutcome->frames[static_cast<std::size_t>(f)].results;
         m_view->setDeformedPoses(widgets::deformedLevelPoses(m_document->anatomy(), r),
-                                 m_resultsScale, m_resultsGhost);
+                                 m_resultsScale, m_resultsGhost,
+                                 widgets::levelsInResults(m_document->anatomy(), r));
         m_view->setColourByDisplacement(m_resultsColour
                                             ? widgets::levelDisplacements(m_document->anatomy(), r)
                                             : std::vector<double>{});
@@ -62,6 +63,39 @@ void MainWindow::createResultsTools() {
         m_view->setColourByDisplacement({});
         statusBar()->showMessage(tr("The spine changed: solve again for its results."), 8000);
     });
+
+    // Loads > Pick Point: the next click on a vertebra sets where the selected force acts.
+    connect(m_casePanel, &widgets::CasePanel::pickPointRequested, this, [this](int row) {
+        m_pickingLoadRow = row;
+        m_view->setCursor(Qt::CrossCursor);
+        statusBar()->showMessage(
+            tr("Click on the vertebra where force %1 acts (a click beside the spine cancels).")
+                .arg(row + 1));
+    });
+    connect(m_view, &widgets::SpineView::picked, this, [this](widgets::SpineSelection s) {
+        if (m_pickingLoadRow >= 0 && s.kind != widgets::SpineSelection::Kind::Level) {
+            m_pickingLoadRow = -1;
+            m_view->unsetCursor();
+            statusBar()->showMessage(tr("Point picking cancelled."), 4000);
+        }
+    });
+    connect(m_view, &widgets::SpineView::surfacePicked, this,
+            [this](widgets::SpineSelection s, const Eigen::Vector3d& point) {
+                if (m_pickingLoadRow < 0)
+                    return;
+                const int row = m_pickingLoadRow;
+                m_pickingLoadRow = -1;
+                m_view->unsetCursor();
+                const auto& levels = m_document->anatomy().vertebrae;
+                if (s.index < 0 || s.index >= static_cast<int>(levels.size()))
+                    return;
+                const QString level =
+                    QString::fromStdString(levels[static_cast<std::size_t>(s.index)].name);
+                if (m_casePanel->setLoadPoint(row, level, point))
+                    statusBar()->showMessage(
+                        tr("Force %1 now acts on the surface of %2.").arg(row + 1).arg(level),
+                        6000);
+            });
 
     connect(m_view, &widgets::SpineView::loadGlyphPicked, this, [this](int glyph) {
         if (glyph < 0 || glyph >= static_cast<int>(m_glyphLoads.size()))
@@ -119,7 +153,8 @@ void MainWindow::showResults() {
         const engine::SpineResults& r =
             m_lastOutcome->frames[static_cast<std::size_t>(m_resultsFrame)].results;
         m_view->setDeformedPoses(widgets::deformedLevelPoses(m_document->anatomy(), r),
-                                 m_resultsScale, m_resultsGhost);
+                                 m_resultsScale, m_resultsGhost,
+                                 widgets::levelsInResults(m_document->anatomy(), r));
         m_view->setColourByDisplacement(m_resultsColour
                                             ? widgets::levelDisplacements(m_document->anatomy(), r)
                                             : std::vector<double>{});

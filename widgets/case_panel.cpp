@@ -461,7 +461,15 @@ QVariant LoadTableModel::data(const QModelIndex& index, int role) const {
     case Point:
         if (follower)
             return fromStd(l.to);
-        return l.kind == engine::CaseLoad::Kind::Force ? pointName(l.point) : QString();
+        if (l.kind != engine::CaseLoad::Kind::Force)
+            return QString();
+        if (role == Qt::DisplayRole && l.offset.squaredNorm() > 0)
+            return tr("%1 + (%2, %3, %4) mm")
+                .arg(pointName(l.point))
+                .arg(toMm(l.offset.x()), 0, 'f', 1)
+                .arg(toMm(l.offset.y()), 0, 'f', 1)
+                .arg(toMm(l.offset.z()), 0, 'f', 1);
+        return pointName(l.point);
     case X:
         return follower ? l.magnitude : l.vector.x();
     case Y:
@@ -527,8 +535,10 @@ bool LoadTableModel::setData(const QModelIndex& index, const QVariant& value, in
                 l.to = s.toStdString();
             } else if (s == pointName(0)) {
                 l.point = 0;
+                l.offset.setZero();
             } else if (s.size() == 1 && s[0] >= QLatin1Char('A') && s[0] <= QLatin1Char('E')) {
                 l.point = static_cast<char>(s[0].toLatin1());
+                l.offset.setZero();
             } else {
                 emit editRefused(tr("%1: the point must be the centre or a landmark A-E, not "
                                     "\"%2\".")
@@ -751,10 +761,15 @@ CasePanel::CasePanel(CaseEditor* editor, QWidget* parent)
     auto* addMomentButton = new QPushButton(tr("Add Moment"));
     auto* addFollowerButton = new QPushButton(tr("Add Follower Load"));
     m_removeLoad = new QPushButton(tr("Remove"));
+    m_pickPoint = new QPushButton(tr("Pick Point"));
+    m_pickPoint->setObjectName(QStringLiteral("pickPointButton"));
+    m_pickPoint->setToolTip(tr("Then click on a vertebra in the 3D view: the selected force acts "
+                               "at that point of its surface"));
     loadButtons->addWidget(addForceButton);
     loadButtons->addWidget(addMomentButton);
     loadButtons->addWidget(addFollowerButton);
     loadButtons->addStretch();
+    loadButtons->addWidget(m_pickPoint);
     loadButtons->addWidget(m_removeLoad);
     loadLayout->addLayout(loadButtons);
     m_loadView = new QTableView;
@@ -823,6 +838,11 @@ CasePanel::CasePanel(CaseEditor* editor, QWidget* parent)
         const QModelIndexList rows = m_loadView->selectionModel()->selectedRows();
         if (!rows.isEmpty())
             removeLoad(rows.first().row());
+    });
+    connect(m_pickPoint, &QPushButton::clicked, this, [this] {
+        const QModelIndex current = m_loadView->currentIndex();
+        if (current.isValid())
+            emit pickPointRequested(current.row());
     });
     connect(m_loadView->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) {
@@ -947,6 +967,11 @@ void CasePanel::updateEnabled() {
     m_loadSteps->setEnabled(hasCase &&
                             m_analysis->currentData().toInt() == int(engine::CaseAnalysis::Static));
     m_removeLoad->setEnabled(hasCase && m_loadView->currentIndex().isValid());
+    const engine::SpineCase* c = activeCaseOf(m_editor->project(), m_editor->activeCase());
+    const int row = m_loadView->currentIndex().isValid() ? m_loadView->currentIndex().row() : -1;
+    m_pickPoint->setEnabled(c != nullptr && row >= 0 && row < static_cast<int>(c->loads.size()) &&
+                            c->loads[static_cast<std::size_t>(row)].kind ==
+                                engine::CaseLoad::Kind::Force);
     m_solve->setEnabled(canSolve());
     m_solve->setToolTip(canSolve() ? tr("Solves the selected load case (F5)")
                                    : tr("Fix the problems listed under Checks first"));
@@ -1032,6 +1057,29 @@ void CasePanel::removeLoad(int row) {
             c.loads.erase(c.loads.begin() + row);
         renumberLoads(c);
     });
+}
+
+bool CasePanel::setLoadPoint(int row, const QString& level, const Eigen::Vector3d& point_W) {
+    const engine::SpineCase* current = activeCaseOf(m_editor->project(), m_editor->activeCase());
+    if (current == nullptr || row < 0 || row >= static_cast<int>(current->loads.size()) ||
+        current->loads[static_cast<std::size_t>(row)].kind != engine::CaseLoad::Kind::Force)
+        return false;
+    if (!modelLevels(m_editor->anatomy(), *current).contains(level)) {
+        emit editRefused(tr("%1 is not in the beam model of this load case (it starts at %2): "
+                            "pick a vertebra of the model.")
+                             .arg(level, fromStd(current->model.topLevel)));
+        return false;
+    }
+    const int index = m_editor->anatomy().indexOf(level.toStdString());
+    const Eigen::Vector3d centre =
+        m_editor->anatomy().vertebrae[static_cast<std::size_t>(index)].X_WV.translation();
+    return editCase(tr("Put load %1 on the surface of %2").arg(row + 1).arg(level),
+                    [&](engine::SpineCase& c) {
+                        engine::CaseLoad& l = c.loads[static_cast<std::size_t>(row)];
+                        l.level = level.toStdString();
+                        l.point = 0;
+                        l.offset = point_W - centre;
+                    });
 }
 
 void CasePanel::addCase(const engine::SpineCase& newCase) {

@@ -138,6 +138,10 @@ public:
     void addMoment(const QString& level);
     void addFollowerLoad();
     void removeLoad(int row);
+    /// Puts force `row` on `level` at a surface point (m, world, reference configuration): the
+    /// body centre plus an offset. One undoable edit; false (editRefused) if the level is not in
+    /// the model or the row is not a force.
+    bool setLoadPoint(int row, const QString& level, const Eigen::Vector3d& point_W);
     void addCase(const engine::SpineCase& c);
     void duplicateCase(int index);
     void removeCase(int index);
@@ -152,6 +156,9 @@ public:
 
 signals:
     void solveRequested();
+    /// "Pick Point" was pressed for force `row`: the next click on a vertebra in the 3D view sets
+    /// where the force acts.
+    void pickPointRequested(int row);
     /// A load row was selected (-1: none), for highlighting its arrow.
     void loadSelected(int row);
     void editRefused(const QString& message);
@@ -186,6 +193,7 @@ private:
     QTableView* m_bcView = nullptr;
     QTableView* m_loadView = nullptr;
     QPushButton* m_removeLoad = nullptr;
+    QPushButton* m_pickPoint = nullptr;
     QListWidget* m_checks = nullptr;
     QLabel* m_checkSummary = nullptr;
     QPushButton* m_solve = nullptr;

@@ -848,6 +848,14 @@ void SpineView::onClicked(int displayX, int displayY, Qt::MouseButton button) {
     const SpineSelection s = pickAt(displayX, displayY);
     setSelection(s);
     emit picked(s);
+    if (s.kind == SpineSelection::Kind::Level) {
+        double p[3];
+        m_picker->GetPickPosition(p);
+        // Back to the level's initial configuration (the drawn pose may be deformed).
+        const Eigen::Vector3d drawn = Eigen::Vector3d(p[0], p[1], p[2]) / kMmPerM;
+        const Eigen::Isometry3d X0 = m_spine.vertebrae[static_cast<std::size_t>(s.index)].X_WV;
+        emit surfacePicked(s, X0 * (displayedPose(s.index).inverse() * drawn));
+    }
 }
 
 void SpineView::onHovered(int displayX, int displayY) {

@@ -190,6 +190,9 @@ signals:
     void picked(spine::widgets::SpineSelection selection);
     /// The mouse is over a level or disc (Kind::None: over nothing).
     void hoveredOver(spine::widgets::SpineSelection selection);
+    /// The user clicked on the surface of a level: where (m, world, at the initial configuration
+    /// of the level even when the spine is drawn deformed).
+    void surfacePicked(spine::widgets::SpineSelection selection, Eigen::Vector3d point_W);
     /// The user clicked a load glyph.
     void loadGlyphPicked(int index);
     /// The user drags the tail of the selected force arrow: the force that the arrow now shows

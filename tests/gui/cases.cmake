@@ -6,7 +6,8 @@ spinelab_target_defaults(spinelab_cases_tests)
 foreach(_case
         shippedCasesAndPresets underConstrainedCaseIsExplainedNotSolved buildSolveUndoSaveReopen
         solveCanBeCancelled olderSpineFileIsConverted brokenFilesRefusedAndUntouched
-        autosaveAndRecovery draggingAForceIsOneUndoStep snapshotsRestoreTheSpine)
+        autosaveAndRecovery draggingAForceIsOneUndoStep snapshotsRestoreTheSpine
+        pickedSurfacePointSetsTheForcePoint)
     add_test(NAME gui.cases.${_case}
         COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_cases_tests> ${_case})
     set_tests_properties(gui.cases.${_case} PROPERTIES TIMEOUT 300 LABELS gui

@@ -83,6 +83,7 @@ private slots:
     void autosaveAndRecovery();
     void draggingAForceIsOneUndoStep();
     void snapshotsRestoreTheSpine();
+    void pickedSurfacePointSetsTheForcePoint();
 
 private:
     CasePanel* panel() const { return m_window->casePanel(); }
@@ -488,6 +489,47 @@ void CasesGuiTest::snapshotsRestoreTheSpine() {
     const auto reread = spine::engine::loadProject(std::filesystem::path(path.toStdString()));
     QCOMPARE(reread.snapshots.size(), std::size_t{1});
     QCOMPARE(spine::engine::specToJson(reread.snapshots[0].spine), original);
+}
+
+void CasesGuiTest::pickedSurfacePointSetsTheForcePoint() {
+    QVERIFY(QTest::qWaitFor([this] { return m_window->view()->isRenderingReady(); }, 20000));
+    doc()->setActiveCase(0); // T1 40 N posterior-anterior
+    panel()->loadView()->selectRow(0);
+    auto* pick = panel()->findChild<QPushButton*>(QStringLiteral("pickPointButton"));
+    QVERIFY(pick != nullptr);
+    QVERIFY(pick->isEnabled());
+    QTest::mouseClick(pick, Qt::LeftButton);
+    // Click the anterior surface of L1 in the anterior view.
+    spine::widgets::SpineView* view = m_window->view();
+    view->setStandardView(spine::widgets::StandardView::Anterior);
+    QCoreApplication::processEvents();
+    const int l1 = doc()->anatomy().indexOf("L1");
+    const Eigen::Vector3d centre =
+        doc()->anatomy().vertebrae[static_cast<std::size_t>(l1)].X_WV.translation();
+    const QPointF p = view->projectToWidget(centre);
+    QUndoStack* undo = doc()->undoStack();
+    const int steps = undo->count();
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, p.toPoint());
+    QCOMPARE(undo->count(), steps + 1);
+    const auto& load = activeCase().loads.at(0);
+    QCOMPARE(load.level, std::string("L1"));
+    QCOMPARE(load.point, char(0));
+    // The point is on the front of the body: anterior of the centre, within its half-depth, and
+    // on the ray through the centre (no lateral or vertical offset beyond a pixel's worth).
+    QVERIFY2(load.offset.x() > 0.005 && load.offset.x() < 0.03,
+             qPrintable(QString::number(load.offset.x())));
+    QVERIFY(std::abs(load.offset.y()) < 0.002);
+    QVERIFY(std::abs(load.offset.z()) < 0.002);
+    // The view's arrow now ends at that point; the engine applies the force there.
+    QVERIFY((view->loadGlyphs().at(0).point_W - (centre + load.offset)).norm() < 1e-12);
+    const auto model = spine::engine::buildCaseModel(
+        spine::engine::caseForSolve(doc()->project(), doc()->activeCase()));
+    QCOMPARE(model.spec.forces.size(), std::size_t{1});
+    QVERIFY((model.spec.forces[0].at.point - (centre + load.offset)).norm() < 1e-12);
+    // A click beside the spine does not move it again.
+    QTest::mouseClick(pick, Qt::LeftButton);
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(5, view->height() / 2));
+    QCOMPARE(undo->count(), steps + 1);
 }
 
 int main(int argc, char** argv) {

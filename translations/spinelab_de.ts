@@ -536,7 +536,7 @@ Ohne Optionen öffnet sich der Arbeitsplatz mit PROJEKT oder mit der eingebauten
     </message>
     <message>
         <source>Show &amp;Load Cases</source>
-        <translation>&amp;Lastfälle zeigen</translation>
+        <translation>Lastfälle &amp;zeigen</translation>
     </message>
     <message>
         <source>A solve is already running.</source>
@@ -617,7 +617,7 @@ Die Ergebnisse bis zum letzten konvergierten Schritt werden gezeigt.</translatio
     </message>
     <message>
         <source>&amp;Restore Snapshot</source>
-        <translation>Momentaufnahme &amp;wiederherstellen</translation>
+        <translation>Momentaufnahme wieder&amp;herstellen</translation>
     </message>
     <message>
         <source>(no snapshots)</source>

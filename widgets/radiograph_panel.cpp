@@ -18,6 +18,8 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPainter>
+#include <QPixmap>
+#include <QPolygonF>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSignalBlocker>
@@ -26,6 +28,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -168,7 +171,12 @@ RadiographPanel::RadiographPanel(SpecEditor* editor, QWidget* parent)
     m_fitLabel->setWordWrap(true);
     m_fitLabel->setTextFormat(Qt::RichText);
     m_fitLabel->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-    fl->addWidget(m_fitLabel, 1);
+    fl->addWidget(m_fitLabel);
+    m_fitPicture = new QLabel;
+    m_fitPicture->setObjectName(QStringLiteral("fitPicture"));
+    m_fitPicture->setAlignment(Qt::AlignCenter);
+    m_fitPicture->setMinimumHeight(200);
+    fl->addWidget(m_fitPicture, 1);
     rl->addWidget(fitBox, 1);
     splitter->addWidget(results);
     splitter->setStretchFactor(0, 3);
@@ -614,6 +622,7 @@ void RadiographPanel::invalidateFit() {
         m_fit.reset();
         m_fitted.reset();
         m_fitLabel->setText(tr("The marks changed: Fit Spine again."));
+        m_fitPicture->clear();
         for (Side s : {Side::Coronal, Side::Sagittal})
             updateOverlay(s);
     }
@@ -877,11 +886,95 @@ bool RadiographPanel::fit() {
             tr("Green outlines over the images: the fitted vertebrae. Apply to Patient sets the "
                "patient's curves to these.");
     m_fitLabel->setText(text);
+    drawFittedSpine();
     for (Side s : {Side::Coronal, Side::Sagittal})
         updateOverlay(s);
     updateButtons();
     report(tr("Fitted %1 vertebrae.").arg(m_fit->levels.size()), false);
     return true;
+}
+
+void RadiographPanel::drawFittedSpine() {
+    if (!m_fitted || !m_fit)
+        return;
+    const engine::SpineAnatomy& templ = m_editor->anatomy();
+    // Front view as on the AP film (patient's right on the left), side view facing right.
+    struct Panel {
+        engine::ViewPlane plane;
+        Eigen::Vector3d u;
+        QString title;
+    };
+    const Panel panels[2] = {
+        {engine::ViewPlane::Coronal, -Eigen::Vector3d::UnitZ(), tr("Front (as the AP film)")},
+        {engine::ViewPlane::Sagittal, Eigen::Vector3d::UnitX(), tr("Side (anterior right)")}};
+    auto outline = [](const engine::Vertebra& v, engine::ViewPlane plane) {
+        const auto up = engine::endplateCornersLocal(v, true, plane);
+        const auto lo = engine::endplateCornersLocal(v, false, plane);
+        return std::array<Eigen::Vector3d, 4>{v.X_WV * up.first, v.X_WV * up.second,
+                                              v.X_WV * lo.second, v.X_WV * lo.first};
+    };
+    const int width = 340, height = 300, half = width / 2;
+    QPixmap pixmap(width, height);
+    pixmap.fill(QColor(24, 26, 30));
+    QPainter painter(&pixmap);
+    painter.setRenderHint(QPainter::Antialiasing);
+    std::vector<bool> fitted(m_fitted->vertebrae.size(), false);
+    for (const auto& l : m_fit->levels)
+        fitted[static_cast<std::size_t>(l.index)] = true;
+    for (int k = 0; k < 2; ++k) {
+        const Panel& p = panels[k];
+        // Bounds over the fitted spine and the template, C1 to L5.
+        double uMin = 1e9, uMax = -1e9, yMin = 1e9, yMax = -1e9;
+        for (const engine::SpineAnatomy* spine :
+             std::array<const engine::SpineAnatomy*, 2>{&m_fitted.value(), &templ})
+            for (const auto& v : spine->vertebrae) {
+                if (v.region == engine::Region::Sacrum || v.region == engine::Region::Pelvis)
+                    continue;
+                for (const auto& c : outline(v, p.plane)) {
+                    uMin = std::min(uMin, c.dot(p.u));
+                    uMax = std::max(uMax, c.dot(p.u));
+                    yMin = std::min(yMin, c.y());
+                    yMax = std::max(yMax, c.y());
+                }
+            }
+        const double scale = std::min((half - 20) / std::max(uMax - uMin, 1e-3),
+                                      (height - 40) / std::max(yMax - yMin, 1e-3));
+        const double uMid = 0.5 * (uMin + uMax);
+        auto toPixel = [&](const Eigen::Vector3d& c) {
+            return QPointF(k * half + half / 2.0 + (c.dot(p.u) - uMid) * scale,
+                           26 + (yMax - c.y()) * scale);
+        };
+        auto draw = [&](const engine::SpineAnatomy& spine, bool isFit) {
+            for (std::size_t i = 0; i < spine.vertebrae.size(); ++i) {
+                const engine::Vertebra& v = spine.vertebrae[i];
+                if (v.region == engine::Region::Sacrum || v.region == engine::Region::Pelvis)
+                    continue;
+                QPolygonF poly;
+                for (const auto& c : outline(v, p.plane))
+                    poly << toPixel(c);
+                if (!isFit) {
+                    painter.setPen(QPen(QColor(120, 124, 130), 1));
+                    painter.setBrush(Qt::NoBrush);
+                } else {
+                    const QColor c = fitted[i] ? kFitColour : QColor(150, 190, 160);
+                    painter.setPen(QPen(c, 1.2));
+                    QColor fill = c;
+                    fill.setAlpha(fitted[i] ? 110 : 40);
+                    painter.setBrush(fill);
+                }
+                painter.drawPolygon(poly);
+            }
+        };
+        draw(templ, false);
+        draw(*m_fitted, true);
+        painter.setPen(QColor(220, 222, 226));
+        painter.drawText(QRectF(k * half, 2, half, 20), Qt::AlignCenter, p.title);
+    }
+    painter.setPen(QColor(150, 154, 160));
+    painter.drawText(QRectF(0, height - 18, width, 16), Qt::AlignCenter,
+                     tr("green: fitted — pale: interpolated — grey: template"));
+    painter.end();
+    m_fitPicture->setPixmap(pixmap);
 }
 
 bool RadiographPanel::applyToPatient() {

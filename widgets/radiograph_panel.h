@@ -84,6 +84,8 @@ public:
     QLabel* infoLabel(Side side) const { return m_sides[index(side)].info; }
     QLabel* promptLabel(Side side) const { return m_sides[index(side)].prompt; }
     QLabel* fitLabel() const { return m_fitLabel; }
+    /// The fitted spine drawn from the front and the side (template in grey behind it).
+    QLabel* fitPicture() const { return m_fitPicture; }
     QPushButton* fitButton() const { return m_fitButton; }
     QPushButton* applyButton() const { return m_applyButton; }
     QString lastMessage() const { return m_lastMessage; }
@@ -124,6 +126,7 @@ private:
     void updateOverlay(Side side);
     void updateCobbTable();
     void updateButtons();
+    void drawFittedSpine();
     void report(const QString& message, bool error);
     QString sideName(Side side) const;
     engine::RadiographView viewOf(Side side) const;
@@ -137,6 +140,7 @@ private:
     QDoubleSpinBox* m_snapRadius = nullptr;
     QTableWidget* m_cobbTable = nullptr;
     QLabel* m_fitLabel = nullptr;
+    QLabel* m_fitPicture = nullptr;
     QLabel* m_message = nullptr;
     QPushButton* m_fitButton = nullptr;
     QPushButton* m_applyButton = nullptr;

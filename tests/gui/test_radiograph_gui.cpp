@@ -251,6 +251,7 @@ void RadiographGuiTest::markedRadiographsGiveKnownCobbAndFit() {
     qInfo("[figures] fitted vertebra centres within %.2f mm of the known spine", worst * 1e3);
     QVERIFY(worst < 2e-3);
     QVERIFY(panel->fitLabel()->text().contains(QStringLiteral("17 vertebrae fitted")));
+    QVERIFY(!panel->fitPicture()->pixmap().isNull());
     panel->imageView(Side::Coronal)->fitImage();
     panel->imageView(Side::Sagittal)->fitImage();
     QCoreApplication::processEvents();

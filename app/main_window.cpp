@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include "app/autosave.h"
+#include "app/radiograph_tools.h"
 #include "app/solve_runner.h"
 
 #include "app/language.h"
@@ -70,6 +71,8 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
     createCaseTools();
     createResultsTools();
     createMenus();
+    // Radiographs and scanned vertebrae: their dock and File-menu imports.
+    m_radiographTools = new RadiographTools(this);
 
     m_selectionLabel = new QLabel(this);
     m_selectionLabel->setObjectName(QStringLiteral("selectionLabel"));

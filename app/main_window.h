@@ -34,6 +34,7 @@ class ResultsPanel;
 namespace spine::app {
 
 class Autosave;
+class RadiographTools;
 class SolveRunner;
 class SpineDocument;
 struct RecoverableProject;
@@ -56,6 +57,7 @@ public:
     widgets::ResultsPanel* resultsPanel() const { return m_resultsPanel; }
     SolveRunner* solveRunner() const { return m_solveRunner; }
     Autosave* autosave() const { return m_autosave; }
+    RadiographTools* radiographTools() const { return m_radiographTools; }
 
     /// Analysis > Solve: checks the active load case (problems are listed under Checks and
     /// nothing runs) and solves it on a worker thread. False if it did not start.
@@ -184,6 +186,7 @@ private:
     widgets::CasePanel* m_casePanel = nullptr;
     SolveRunner* m_solveRunner = nullptr;
     Autosave* m_autosave = nullptr;
+    RadiographTools* m_radiographTools = nullptr;
     QProgressBar* m_solveProgress = nullptr;
     QToolButton* m_cancelSolveButton = nullptr;
     QAction* m_solveAction = nullptr;

@@ -137,7 +137,7 @@ Window makeWindow() {
     const auto loaded = spine::app::loadSpine(QString(), &error);
     Window w;
     w.window = std::make_unique<MainWindow>(*loaded);
-    w.tools = new RadiographTools(w.window.get());
+    w.tools = w.window->radiographTools(); // MainWindow creates its radiograph tools
     w.panel = w.tools->panel();
     w.panel->setMessageBoxesEnabled(false);
     w.window->resize(1400, 900);

@@ -46,6 +46,60 @@ struct BeamStress {
     double moment3b = 0; ///< N m, about local axis 3 at end b
 };
 
+/// The local stiffness of a section in the form the chord kernel uses (precomputed once per element
+/// in the compiled model): EA/L0, GJ/L0 and, per bending plane, the diagonal and off-diagonal
+/// coefficients EI/L0 (4 + Phi)/(1 + Phi) and EI/L0 (2 - Phi)/(1 + Phi).
+struct BeamStiffness {
+    double L0 = 0;
+    double axial = 0;   ///< EA/L0
+    double torsion = 0; ///< GJ/L0
+    double y11 = 0, y12 = 0; ///< bending about local axis 2
+    double z11 = 0, z12 = 0; ///< bending about local axis 3
+};
+BeamStiffness beamStiffness(const BeamSection& s);
+
+/// Gradient of a beam's energy with respect to its chord d = p2 - p1 and the spins of its end
+/// triads (the element's internal forces: -gd on end 1, +gd on end 2, g1 and g2 the end moments).
+struct BeamChordForce {
+    Eigen::Vector3d gd, g1, g2;
+};
+
+/// The consistent tangent in the same variables q = (d, th1, th2): a symmetric 9x9 matrix stored
+/// by columns, each column as its three row blocks (d, th1, th2) of 3 entries padded to 4 (the
+/// layout of the assembler's vector scatter; the pad lane is not meaningful).
+struct BeamChordTangent {
+    alignas(32) double c[9][3][4];
+    /// The 3x3 block of rows in block r, columns in block q (0: d, 1: th1, 2: th2).
+    Eigen::Matrix3d block(int r, int q) const {
+        Eigen::Matrix3d m;
+        for (int j = 0; j < 3; ++j) {
+            for (int i = 0; i < 3; ++i) {
+                m(i, j) = c[3 * q + j][r][i];
+            }
+        }
+        return m;
+    }
+    /// Sets the 3x3 block (r, q) (and nothing else).
+    void setBlock(int r, int q, const Eigen::Matrix3d& m) {
+        for (int j = 0; j < 3; ++j) {
+            for (int i = 0; i < 3; ++i) {
+                c[3 * q + j][r][i] = m(i, j);
+            }
+            c[3 * q + j][r][3] = 0.0;
+        }
+    }
+};
+
+/// The chord kernel: the same element as evaluateBeamChord (identical energy, forces and tangent
+/// to round-off) in the 9 chord variables, from the second and third columns of the end triads
+/// (t12, t13 of end 1, t22, t23 of end 2). No 12x12 matrix is formed: the four bending measures'
+/// geometric terms collapse to two weighted triad vectors and the material part is a sum of 3x3
+/// outer products. Returns the strain energy.
+double evaluateBeamKernel(const BeamStiffness& k, const Eigen::Vector3d& d,
+                          const Eigen::Vector3d& t12, const Eigen::Vector3d& t13,
+                          const Eigen::Vector3d& t22, const Eigen::Vector3d& t23,
+                          BeamChordForce& f, BeamChordTangent* H, BeamStress* stress = nullptr);
+
 /// Evaluates a beam whose end points are p1, p2 and end triads T1, T2 (columns: local axes 1, 2,
 /// 3). Returns the strain energy; g receives the gradient w.r.t. (dp1, dth1, dp2, dth2) (the
 /// element's internal force vector) and, if H is non-null, the consistent tangent.

@@ -1,270 +1,461 @@
 #include "engine/fe/block_ldlt.h"
 
+#include "engine/fe/fe_model.h"
+#include "engine/fe/fe_simd.h"
+
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
-#include <utility>
+#include <cstring>
 
 namespace spine::engine {
 namespace {
 
-// Inverse of a symmetric 6x6 block by an unpivoted LDL^T (the pivot blocks of a positive definite
-// tangent are positive definite; an indefinite one factors too unless a pivot vanishes). False
-// if a pivot is zero or not finite.
-bool invertSymmetric6(BlockLdlt::Matrix6d& m) {
-    double L[6][6] = {};
-    double d[6];
+using Matrix6d = BlockLdlt::Matrix6d;
+using Vector6d = BlockLdlt::Vector6d;
+
+// The kernels below work on local copies (no aliasing, fully unrolled: everything stays in
+// registers) and are inlined into the multi-versioned callers (fe_simd.h).
+
+// In-place L D L^T of the lower triangle of a column-major 6x6 block: the strict lower part
+// receives the unit lower L, the diagonal D; dinv = 1/D. False if a pivot is zero or not finite.
+SPINE_FE_INLINE bool ldl6(double* __restrict A, double* __restrict dinv) {
+    double a[6][6]; // a[column][row], lower part
+#pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        double dj = m(j, j);
-        for (int k = 0; k < j; ++k) {
-            dj -= L[j][k] * L[j][k] * d[k];
+#pragma GCC unroll 6
+        for (int i = j; i < 6; ++i) {
+            a[j][i] = A[6 * j + i];
         }
-        if (!(std::isfinite(dj) && dj != 0.0)) {
-            return false;
+    }
+    double d[6];
+    double inv[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        double t[6];
+        double dj = a[j][j];
+#pragma GCC unroll 6
+        for (int k = 0; k < j; ++k) {
+            t[k] = a[k][j] * d[k]; // L(j,k) d_k
+            dj -= t[k] * a[k][j];
         }
         d[j] = dj;
+        inv[j] = 1.0 / dj;
+        a[j][j] = dj;
+#pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
-            double v = m(i, j);
+            double v = a[j][i];
+#pragma GCC unroll 6
             for (int k = 0; k < j; ++k) {
-                v -= L[i][k] * L[j][k] * d[k];
+                v -= a[k][i] * t[k];
             }
-            L[i][j] = v / dj;
+            a[j][i] = v * inv[j];
         }
     }
-    double Li[6][6] = {}; // L^-1, unit lower
+    double check = 0; // finite iff every pivot is finite and non-zero (1/0 = inf)
+#pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        Li[j][j] = 1.0;
+        dinv[j] = inv[j];
+        check += inv[j] * 0.0 + d[j] * 0.0;
+#pragma GCC unroll 6
+        for (int i = j; i < 6; ++i) {
+            A[6 * j + i] = a[j][i];
+        }
+    }
+    return check == 0.0;
+}
+
+using simd::load2;
+using simd::load4;
+using simd::store2;
+using simd::store4;
+using simd::V2;
+using simd::V4;
+
+// V = A L^-T in place (A: 6x6 column-major off-diagonal block; L: unit lower of a factored
+// pivot block): column j of V is A(:, j) - sum_{m < j} L(j, m) V(:, m). T = V D^-1 (scaled copy).
+SPINE_FE_INLINE void rightSolveLt(const double* __restrict L, const double* __restrict dinv,
+                                  double* __restrict A, double* __restrict T) {
+    V4 h[6];
+    V2 l2[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        h[j] = load4(A + 6 * j);
+        l2[j] = load2(A + 6 * j + 4);
+#pragma GCC unroll 6
+        for (int m = 0; m < j; ++m) {
+            const double l = L[6 * m + j];
+            h[j] -= l * h[m];
+            l2[j] -= l * l2[m];
+        }
+        store4(A + 6 * j, h[j]);
+        store2(A + 6 * j + 4, l2[j]);
+        const double dj = dinv[j];
+        store4(T + 6 * j, dj * h[j]);
+        store2(T + 6 * j + 4, dj * l2[j]);
+    }
+}
+
+// T -= X Y^T (6x6 column-major).
+SPINE_FE_INLINE void subXYt(const double* __restrict X, const double* __restrict Y,
+                            double* __restrict T) {
+    V4 xh[6];
+    V2 xl[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        xh[j] = load4(X + 6 * j);
+        xl[j] = load2(X + 6 * j + 4);
+    }
+#pragma GCC unroll 6
+    for (int c = 0; c < 6; ++c) {
+        V4 ah = load4(T + 6 * c);
+        V2 al = load2(T + 6 * c + 4);
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) {
+            const double y = Y[6 * j + c];
+            ah -= y * xh[j];
+            al -= y * xl[j];
+        }
+        store4(T + 6 * c, ah);
+        store2(T + 6 * c + 4, al);
+    }
+}
+
+// The lower triangle of T -= X Y^T (a diagonal block: symmetric update, only its lower part is
+// read). Columns 0-1: rows 0-5; columns 2-3: rows 2-5; columns 4-5: rows 4-5 (a few upper
+// entries are computed too, harmlessly).
+SPINE_FE_INLINE void subXYtLower(const double* __restrict X, const double* __restrict Y,
+                                 double* __restrict T) {
+#pragma GCC unroll 2
+    for (int c = 0; c < 2; ++c) {
+        V4 ah = load4(T + 6 * c);
+        V2 al = load2(T + 6 * c + 4);
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) {
+            const double y = Y[6 * j + c];
+            ah -= y * load4(X + 6 * j);
+            al -= y * load2(X + 6 * j + 4);
+        }
+        store4(T + 6 * c, ah);
+        store2(T + 6 * c + 4, al);
+    }
+#pragma GCC unroll 2
+    for (int c = 2; c < 4; ++c) {
+        V4 a = load4(T + 6 * c + 2);
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) {
+            a -= Y[6 * j + c] * load4(X + 6 * j + 2);
+        }
+        store4(T + 6 * c + 2, a);
+    }
+#pragma GCC unroll 2
+    for (int c = 4; c < 6; ++c) {
+        V2 a = load2(T + 6 * c + 4);
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) {
+            a -= Y[6 * j + c] * load2(X + 6 * j + 4);
+        }
+        store2(T + 6 * c + 4, a);
+    }
+}
+
+// Forward step of the solve at one node: x_i <- D^-1 L^-1 x_i.
+SPINE_FE_INLINE void forwardPivot(const double* __restrict L, const double* __restrict dinv,
+                                  double* __restrict xi) {
+    double z[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        z[j] = xi[j];
+    }
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+#pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
-            double v = 0;
-            for (int k = j; k < i; ++k) {
-                v -= L[i][k] * Li[k][j];
-            }
-            Li[i][j] = v;
+            z[i] -= L[6 * j + i] * z[j];
         }
     }
-    for (int r = 0; r < 6; ++r) {
-        for (int c = r; c < 6; ++c) {
-            double v = 0;
-            for (int k = c; k < 6; ++k) {
-                v += Li[k][r] * Li[k][c] / d[k];
-            }
-            m(r, c) = v;
-            m(c, r) = v;
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        xi[j] = z[j] * dinv[j];
+    }
+}
+
+// x_a -= V u (6x6 column-major V).
+SPINE_FE_INLINE void subVu(const double* __restrict V, const double* __restrict u,
+                           double* __restrict xa) {
+    V4 ah = load4(xa);
+    V2 al = load2(xa + 4);
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        const double uj = u[j];
+        ah -= uj * load4(V + 6 * j);
+        al -= uj * load2(V + 6 * j + 4);
+    }
+    store4(xa, ah);
+    store2(xa + 4, al);
+}
+
+// t += V^T x (6x6 column-major V).
+SPINE_FE_INLINE void addVtx(const double* __restrict V, const double* __restrict xa,
+                            double* __restrict t) {
+    const V4 xh = load4(xa);
+    const V2 xl = load2(xa + 4);
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        const V4 ph = xh * load4(V + 6 * j);
+        const V2 pl = xl * load2(V + 6 * j + 4);
+        t[j] += (ph[0] + ph[1]) + (ph[2] + ph[3]) + (pl[0] + pl[1]);
+    }
+}
+
+// Backward step at one node: x_i <- L^-T (x_i - D^-1 t).
+SPINE_FE_INLINE void backwardPivot(const double* __restrict L, const double* __restrict dinv,
+                                   const double* __restrict t, double* __restrict xi) {
+    double y[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        y[j] = xi[j] - dinv[j] * t[j];
+    }
+#pragma GCC unroll 6
+    for (int j = 5; j >= 0; --j) {
+#pragma GCC unroll 6
+        for (int i = j + 1; i < 6; ++i) {
+            y[j] -= L[6 * j + i] * y[i];
         }
     }
-    return m.allFinite();
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        xi[j] = y[j];
+    }
 }
 
 } // namespace
 
-void BlockLdlt::analyze(int nodes, const std::vector<int>& dofToFree, const SparseMatrix& upper) {
-    m_n = nodes;
-    m_dofToFree = dofToFree;
-    const auto n = static_cast<std::size_t>(nodes);
-    std::vector<int> freeNode(static_cast<std::size_t>(upper.rows()), -1);
-    std::vector<int> freeLocal(static_cast<std::size_t>(upper.rows()), -1);
-    for (std::size_t d = 0; d < dofToFree.size(); ++d) {
-        const int f = dofToFree[d];
-        if (f >= 0) {
-            freeNode[static_cast<std::size_t>(f)] = static_cast<int>(d / 6);
-            freeLocal[static_cast<std::size_t>(f)] = static_cast<int>(d % 6);
-        }
+namespace simd {
+
+// (no-tree-loop-distribute-patterns: GCC would turn the loops back into memset/memcpy calls.)
+__attribute__((optimize("no-tree-loop-distribute-patterns"))) SPINE_FE_HOT void
+zero(double* __restrict x, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = 0.0;
     }
-    // Node graph.
-    std::vector<std::set<int>> adj(n);
-    for (int c = 0; c < upper.outerSize(); ++c) {
-        for (SparseMatrix::InnerIterator it(upper, c); it; ++it) {
-            const int a = freeNode[static_cast<std::size_t>(it.row())];
-            const int b = freeNode[static_cast<std::size_t>(c)];
-            if (a != b) {
-                adj[static_cast<std::size_t>(a)].insert(b);
-                adj[static_cast<std::size_t>(b)].insert(a);
-            }
-        }
-    }
-    // Minimum-degree elimination on the node graph (exact degrees, with fill).
-    std::vector<char> done(n, 0);
-    m_order.clear();
-    m_nbrStart.assign(1, 0);
-    m_nbrNode.clear();
-    for (std::size_t step = 0; step < n; ++step) {
-        std::size_t best = n;
-        for (std::size_t v = 0; v < n; ++v) {
-            if (!done[v] && (best == n || adj[v].size() < adj[best].size())) {
-                best = v;
-            }
-        }
-        done[best] = 1;
-        m_order.push_back(static_cast<int>(best));
-        const std::vector<int> nb(adj[best].begin(), adj[best].end());
-        for (const int a : nb) {
-            auto& sa = adj[static_cast<std::size_t>(a)];
-            sa.erase(static_cast<int>(best));
-            for (const int b : nb) {
-                if (b != a) {
-                    sa.insert(b);
-                }
-            }
-            m_nbrNode.push_back(a);
-        }
-        m_nbrStart.push_back(static_cast<int>(m_nbrNode.size()));
-    }
-    std::vector<int> pos(n);
-    for (std::size_t p = 0; p < n; ++p) {
-        pos[static_cast<std::size_t>(m_order[p])] = static_cast<int>(p);
-    }
-    // Slots of the off-diagonal blocks (later, earlier).
-    std::map<std::pair<int, int>, int> slot;
-    m_nbrSlot.assign(m_nbrNode.size(), -1);
-    int next = nodes;
-    for (std::size_t p = 0; p < n; ++p) {
-        const int i = m_order[p];
-        for (int k = m_nbrStart[p]; k < m_nbrStart[p + 1]; ++k) {
-            const int a = m_nbrNode[static_cast<std::size_t>(k)];
-            slot[{a, i}] = next;
-            m_nbrSlot[static_cast<std::size_t>(k)] = next++;
-        }
-    }
-    auto blockOf = [&](int a, int b) { // a, b distinct: rows of the later-eliminated node
-        return pos[static_cast<std::size_t>(a)] > pos[static_cast<std::size_t>(b)]
-                   ? slot.at({a, b})
-                   : slot.at({b, a});
-    };
-    // Schur-complement update lists.
-    m_updStart.assign(1, 0);
-    m_upd.clear();
-    m_maxNbr = 0;
-    for (std::size_t p = 0; p < n; ++p) {
-        const int s0 = m_nbrStart[p];
-        const int cnt = m_nbrStart[p + 1] - s0;
-        m_maxNbr = std::max(m_maxNbr, cnt);
-        for (int ka = 0; ka < cnt; ++ka) {
-            for (int kb = 0; kb < cnt; ++kb) {
-                const int a = m_nbrNode[static_cast<std::size_t>(s0 + ka)];
-                const int b = m_nbrNode[static_cast<std::size_t>(s0 + kb)];
-                if (a == b) {
-                    m_upd.insert(m_upd.end(), {ka, kb, a});
-                } else if (pos[static_cast<std::size_t>(a)] > pos[static_cast<std::size_t>(b)]) {
-                    m_upd.insert(m_upd.end(), {ka, kb, blockOf(a, b)});
-                }
-            }
-        }
-        m_updStart.push_back(static_cast<int>(m_upd.size()));
-    }
-    // Gather map from the sparse upper triangle.
-    m_gather.clear();
-    m_gatherMirror.clear();
-    for (int c = 0; c < upper.outerSize(); ++c) {
-        for (SparseMatrix::InnerIterator it(upper, c); it; ++it) {
-            const auto r = static_cast<std::size_t>(it.row());
-            const auto cc = static_cast<std::size_t>(c);
-            const int a = freeNode[r];
-            const int b = freeNode[cc];
-            const int la = freeLocal[r];
-            const int lb = freeLocal[cc];
-            if (a == b) {
-                m_gather.push_back(36 * a + 6 * lb + la);
-                m_gatherMirror.push_back(la == lb ? -1 : 36 * a + 6 * la + lb);
-            } else if (pos[static_cast<std::size_t>(a)] > pos[static_cast<std::size_t>(b)]) {
-                m_gather.push_back(36 * blockOf(a, b) + 6 * lb + la); // row of a, column of b
-                m_gatherMirror.push_back(-1);
-            } else {
-                m_gather.push_back(36 * blockOf(a, b) + 6 * la + lb); // row of b, column of a
-                m_gatherMirror.push_back(-1);
-            }
-        }
-    }
-    m_fixedEntries.clear();
-    for (std::size_t d = 0; d < dofToFree.size(); ++d) {
-        if (dofToFree[d] < 0) {
-            const auto k = static_cast<int>(d % 6);
-            m_fixedEntries.push_back(36 * static_cast<int>(d / 6) + 6 * k + k);
-        }
-    }
-    m_blocks.assign(static_cast<std::size_t>(next), Matrix6d::Zero());
-    m_tmp.assign(static_cast<std::size_t>(std::max(1, m_maxNbr)), Matrix6d::Zero());
-    m_y.assign(n, Vector6d::Zero());
 }
 
-bool BlockLdlt::factorize(const SparseMatrix& upper) {
-    for (Matrix6d& b : m_blocks) {
-        b.setZero();
+__attribute__((optimize("no-tree-loop-distribute-patterns"))) SPINE_FE_HOT void
+copy(double* __restrict dst, const double* __restrict src, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        dst[i] = src[i];
     }
-    double* blocks = m_blocks.front().data();
-    const double* values = upper.valuePtr();
-    const auto nnz = static_cast<std::size_t>(upper.nonZeros());
-    for (std::size_t k = 0; k < nnz; ++k) {
-        blocks[m_gather[k]] += values[k];
-        if (m_gatherMirror[k] >= 0) {
-            blocks[m_gatherMirror[k]] += values[k];
+}
+
+} // namespace simd
+
+void BlockLdlt::allocate(const FeBlockStructure& s, bool nonSymmetric) {
+    m_nonSymmetric = nonSymmetric;
+    m_blocks.assign(static_cast<std::size_t>(std::max(1, s.blockCount)), Matrix6d::Zero());
+    m_upper.assign(nonSymmetric ? m_blocks.size() : 0, Matrix6d::Zero());
+    m_tmp.assign(static_cast<std::size_t>(std::max(1, s.maxNeighbours)), Matrix6d::Zero());
+    m_dinv.assign(static_cast<std::size_t>(std::max(1, s.positions)), Vector6d::Zero());
+}
+
+void BlockLdlt::setZero() {
+    simd::zero(m_blocks.front().data(), 36 * m_blocks.size());
+}
+
+void BlockLdlt::scale(double factor) {
+    for (Matrix6d& b : m_blocks) {
+        b *= factor;
+    }
+}
+
+void BlockLdlt::multiply(const FeBlockStructure& s, const Eigen::VectorXd& v,
+                         Eigen::VectorXd& out) const {
+    // v restricted to the free DOFs of each node in the system.
+    auto vOf = [&](int p) {
+        Vector6d x = v.segment<6>(6 * s.order[static_cast<std::size_t>(p)]);
+        const int q = s.partialIndex[static_cast<std::size_t>(p)];
+        if (q >= 0) {
+            for (int k = 0; k < 6; ++k) {
+                if (s.partialFixed[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]) {
+                    x(k) = 0;
+                }
+            }
+        }
+        return x;
+    };
+    for (int p = 0; p < s.positions; ++p) {
+        const auto i = static_cast<Eigen::Index>(6 * s.order[static_cast<std::size_t>(p)]);
+        out.segment<6>(i).noalias() = m_blocks[static_cast<std::size_t>(p)] * vOf(p);
+    }
+    for (int p = 0; p < s.positions; ++p) {
+        const auto i = static_cast<Eigen::Index>(6 * s.order[static_cast<std::size_t>(p)]);
+        const Vector6d vi = vOf(p);
+        for (int k = s.nbrStart[static_cast<std::size_t>(p)];
+             k < s.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
+            const int q = s.nbrPos[static_cast<std::size_t>(k)];
+            const auto a = static_cast<Eigen::Index>(6 * s.order[static_cast<std::size_t>(q)]);
+            const Matrix6d& B =
+                m_blocks[static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(k)])];
+            out.segment<6>(a).noalias() += B * vi;
+            out.segment<6>(i).noalias() += B.transpose() * vOf(q);
         }
     }
-    for (const int e : m_fixedEntries) {
-        blocks[e] = 1.0;
+}
+
+void BlockLdlt::mask(const FeBlockStructure& s) {
+    for (std::size_t q = 0; q < s.partialNodes.size(); ++q) {
+        const auto& fx = s.partialFixed[q];
+        Matrix6d& D = m_blocks[static_cast<std::size_t>(s.partialNodes[q])];
+        for (int k = 0; k < 6; ++k) {
+            if (fx[static_cast<std::size_t>(k)]) {
+                D.row(k).setZero();
+                D.col(k).setZero();
+                D(k, k) = 1.0;
+            }
+        }
+        for (int m = s.maskStart[q]; m < s.maskStart[q + 1]; ++m) {
+            Matrix6d& B = m_blocks[static_cast<std::size_t>(s.maskBlock[static_cast<std::size_t>(m)])];
+            const bool row = s.maskRow[static_cast<std::size_t>(m)] != 0;
+            for (int k = 0; k < 6; ++k) {
+                if (fx[static_cast<std::size_t>(k)]) {
+                    if (row) {
+                        B.row(k).setZero();
+                    } else {
+                        B.col(k).setZero();
+                    }
+                }
+            }
+        }
     }
-    const auto n = static_cast<std::size_t>(m_n);
-    for (std::size_t p = 0; p < n; ++p) {
-        const auto i = static_cast<std::size_t>(m_order[p]);
-        if (!invertSymmetric6(m_blocks[i])) {
+}
+
+bool BlockLdlt::factorize(const FeBlockStructure& s) {
+    mask(s);
+    return m_nonSymmetric ? factorizeGeneral(s) : factorizeSymmetric(s);
+}
+
+SPINE_FE_HOT
+bool BlockLdlt::factorizeSymmetric(const FeBlockStructure& s) {
+    const int* nbrStart = s.nbrStart.data();
+    const int* nbrBlock = s.nbrBlock.data();
+    const int* updStart = s.updStart.data();
+    const int* upd = s.upd.data();
+    for (int p = 0; p < s.positions; ++p) {
+        double* D = m_blocks[static_cast<std::size_t>(p)].data();
+        double* dinv = m_dinv[static_cast<std::size_t>(p)].data();
+        if (!ldl6(D, dinv)) {
             return false;
         }
-        const int s0 = m_nbrStart[p];
-        const int cnt = m_nbrStart[p + 1] - s0;
+        const int s0 = nbrStart[p];
+        const int cnt = nbrStart[p + 1] - s0;
         for (int k = 0; k < cnt; ++k) {
-            const auto s = static_cast<std::size_t>(m_nbrSlot[static_cast<std::size_t>(s0 + k)]);
-            m_tmp[static_cast<std::size_t>(k)].noalias() = m_blocks[s] * m_blocks[i];
+            rightSolveLt(D, dinv, m_blocks[static_cast<std::size_t>(nbrBlock[s0 + k])].data(),
+                         m_tmp[static_cast<std::size_t>(k)].data());
         }
-        for (int u = m_updStart[p]; u < m_updStart[p + 1]; u += 3) {
-            const auto ka = static_cast<std::size_t>(m_upd[static_cast<std::size_t>(u)]);
-            const int kb = m_upd[static_cast<std::size_t>(u) + 1];
-            const auto t = static_cast<std::size_t>(m_upd[static_cast<std::size_t>(u) + 2]);
-            const auto sb = static_cast<std::size_t>(m_nbrSlot[static_cast<std::size_t>(s0 + kb)]);
-            m_blocks[t].noalias() -= m_tmp[ka] * m_blocks[sb].transpose();
-        }
-        for (int k = 0; k < cnt; ++k) {
-            const auto s = static_cast<std::size_t>(m_nbrSlot[static_cast<std::size_t>(s0 + k)]);
-            m_blocks[s] = m_tmp[static_cast<std::size_t>(k)];
+        for (int u = updStart[p]; u < updStart[p + 1]; u += 3) {
+            const int ka = upd[u];
+            const int kb = upd[u + 1];
+            const int target = upd[u + 2];
+            const double* Va = m_blocks[static_cast<std::size_t>(nbrBlock[s0 + ka])].data();
+            const double* Tb = m_tmp[static_cast<std::size_t>(kb)].data();
+            double* T = m_blocks[static_cast<std::size_t>(target)].data();
+            if (ka == kb) {
+                subXYtLower(Va, Tb, T);
+            } else {
+                subXYt(Va, Tb, T);
+            }
         }
     }
     return true;
 }
 
-void BlockLdlt::solveInPlace(Eigen::VectorXd& b) {
-    const auto n = static_cast<std::size_t>(m_n);
-    for (std::size_t v = 0; v < n; ++v) {
-        for (int k = 0; k < 6; ++k) {
-            const int f = m_dofToFree[6 * v + static_cast<std::size_t>(k)];
-            m_y[v](k) = f >= 0 ? b(f) : 0.0;
+bool BlockLdlt::factorizeGeneral(const FeBlockStructure& s) {
+    // Upper blocks (rows: the earlier node) start as the transposes of the assembled lower ones.
+    for (int b = s.positions; b < s.blockCount; ++b) {
+        m_upper[static_cast<std::size_t>(b)] = m_blocks[static_cast<std::size_t>(b)].transpose();
+    }
+    for (int p = 0; p < s.positions; ++p) {
+        Matrix6d& P = m_blocks[static_cast<std::size_t>(p)];
+        const Eigen::PartialPivLU<Matrix6d> lu(P);
+        P = lu.inverse();
+        if (!P.allFinite() || !(std::abs(lu.determinant()) > 0)) {
+            return false;
         }
-    }
-    for (std::size_t p = 0; p < n; ++p) {
-        const auto i = static_cast<std::size_t>(m_order[p]);
-        for (int k = m_nbrStart[p]; k < m_nbrStart[p + 1]; ++k) {
-            const auto a = static_cast<std::size_t>(m_nbrNode[static_cast<std::size_t>(k)]);
-            const auto s = static_cast<std::size_t>(m_nbrSlot[static_cast<std::size_t>(k)]);
-            m_y[a].noalias() -= m_blocks[s] * m_y[i];
+        const int s0 = s.nbrStart[static_cast<std::size_t>(p)];
+        const int cnt = s.nbrStart[static_cast<std::size_t>(p) + 1] - s0;
+        for (int k = 0; k < cnt; ++k) {
+            Matrix6d& A = m_blocks[static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(s0 + k)])];
+            m_tmp[static_cast<std::size_t>(k)].noalias() = A * P; // L_a = A_ai P^-1
         }
-    }
-    for (std::size_t v = 0; v < n; ++v) {
-        const Vector6d t = m_blocks[v] * m_y[v];
-        m_y[v] = t;
-    }
-    for (std::size_t p = n; p-- > 0;) {
-        const auto i = static_cast<std::size_t>(m_order[p]);
-        for (int k = m_nbrStart[p]; k < m_nbrStart[p + 1]; ++k) {
-            const auto a = static_cast<std::size_t>(m_nbrNode[static_cast<std::size_t>(k)]);
-            const auto s = static_cast<std::size_t>(m_nbrSlot[static_cast<std::size_t>(k)]);
-            m_y[i].noalias() -= m_blocks[s].transpose() * m_y[a];
-        }
-    }
-    for (std::size_t v = 0; v < n; ++v) {
-        for (int k = 0; k < 6; ++k) {
-            const int f = m_dofToFree[6 * v + static_cast<std::size_t>(k)];
-            if (f >= 0) {
-                b(f) = m_y[v](k);
+        for (int u = s.updStart[static_cast<std::size_t>(p)];
+             u < s.updStart[static_cast<std::size_t>(p) + 1]; u += 3) {
+            const auto ka = static_cast<std::size_t>(s.upd[static_cast<std::size_t>(u)]);
+            const auto kb = static_cast<std::size_t>(s.upd[static_cast<std::size_t>(u) + 1]);
+            const auto target = static_cast<std::size_t>(s.upd[static_cast<std::size_t>(u) + 2]);
+            const auto ba = static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(s0) + ka]);
+            const auto bb = static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(s0) + kb]);
+            // (a, b) -= L_a U_b; (b, a) -= L_b U_a (upper copy of the off-diagonal target).
+            if (ka == kb) {
+                m_blocks[target].noalias() -= m_tmp[ka] * m_upper[bb];
+            } else {
+                m_blocks[target].noalias() -= m_tmp[ka] * m_upper[bb];
+                m_upper[target].noalias() -= m_tmp[kb] * m_upper[ba];
             }
         }
+        for (int k = 0; k < cnt; ++k) {
+            m_blocks[static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(s0 + k)])] =
+                m_tmp[static_cast<std::size_t>(k)];
+        }
+    }
+    return true;
+}
+
+SPINE_FE_HOT
+void BlockLdlt::solveInPlace(const FeBlockStructure& s, Eigen::VectorXd& b) const {
+    double* x = b.data();
+    const int* order = s.order.data();
+    const int* nbrStart = s.nbrStart.data();
+    const int* nbrPos = s.nbrPos.data();
+    const int* nbrBlock = s.nbrBlock.data();
+    if (m_nonSymmetric) {
+        for (int p = 0; p < s.positions; ++p) {
+            const Eigen::Map<const Vector6d> xi(x + 6 * order[p]);
+            for (int k = nbrStart[p]; k < nbrStart[p + 1]; ++k) {
+                Eigen::Map<Vector6d> xa(x + 6 * order[nbrPos[k]]);
+                xa.noalias() -= m_blocks[static_cast<std::size_t>(nbrBlock[k])] * xi;
+            }
+        }
+        for (int p = s.positions; p-- > 0;) {
+            Eigen::Map<Vector6d> xi(x + 6 * order[p]);
+            Vector6d t = xi;
+            for (int k = nbrStart[p]; k < nbrStart[p + 1]; ++k) {
+                const Eigen::Map<const Vector6d> xa(x + 6 * order[nbrPos[k]]);
+                t.noalias() -= m_upper[static_cast<std::size_t>(nbrBlock[k])] * xa;
+            }
+            xi.noalias() = m_blocks[static_cast<std::size_t>(p)] * t;
+        }
+        return;
+    }
+    for (int p = 0; p < s.positions; ++p) {
+        double* xi = x + 6 * order[p];
+        forwardPivot(m_blocks[static_cast<std::size_t>(p)].data(),
+                     m_dinv[static_cast<std::size_t>(p)].data(), xi);
+        // x_a -= V_a u (V_a = L_a D).
+        for (int k = nbrStart[p]; k < nbrStart[p + 1]; ++k) {
+            subVu(m_blocks[static_cast<std::size_t>(nbrBlock[k])].data(), xi,
+                  x + 6 * order[nbrPos[k]]);
+        }
+    }
+    for (int p = s.positions; p-- > 0;) {
+        // x_i = L^-T (u_i - D^-1 sum_a V_a^T x_a).
+        double t[6] = {0, 0, 0, 0, 0, 0};
+        for (int k = nbrStart[p]; k < nbrStart[p + 1]; ++k) {
+            addVtx(m_blocks[static_cast<std::size_t>(nbrBlock[k])].data(), x + 6 * order[nbrPos[k]],
+                   t);
+        }
+        backwardPivot(m_blocks[static_cast<std::size_t>(p)].data(),
+                      m_dinv[static_cast<std::size_t>(p)].data(), t, x + 6 * order[p]);
     }
 }
 

@@ -1,51 +1,66 @@
-// Block sparse LDL^T of the tangent with dense 6x6 node blocks (one block per node; fixed DOFs
-// carry an identity). The elimination order is a minimum-degree order of the node graph, so a
-// chain or tree of beams (the spine) is eliminated leaves-first with no fill-in, and the ligament
-// trusses between adjacent vertebrae only couple the two vertebra blocks of each disc chain. The
-// symbolic analysis (order, filled block pattern, update lists, gather map from the sparse
-// tangent) is done once; factorize() and solveInPlace() allocate nothing.
+// The block tangent and its in-place block factorisation. One dense 6x6 block per node in the
+// system and per coupled node pair (FeBlockStructure, computed once by FeModel::compile). The
+// assembler adds element blocks straight into this storage (no triplets, no sparse matrix); the
+// factorisation then works in place:
+// - symmetric tangents: block LDL^T, each pivot block split as L_ii D_i L_ii^T (unit lower L_ii,
+//   diagonal D_i; an indefinite but non-singular block factors too), off-diagonal blocks
+//   V = A L_ii^-T, Schur updates A_ab -= V_a D^-1 V_b^T;
+// - non-symmetric tangents (the load stiffness of moments and follower forces, which only touches
+//   the loaded nodes' diagonal blocks): block LU with a partially pivoted inverse of each pivot
+//   block and a separate upper-triangle copy of the off-diagonal blocks.
+// The fixed DOFs of partially fixed nodes are masked (identity rows) at factorisation; fully fixed
+// nodes are not in the system. Nothing allocates after allocate().
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 
 #include <vector>
 
 namespace spine::engine {
 
+struct FeBlockStructure;
+
 class BlockLdlt {
 public:
-    using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
     using Matrix6d = Eigen::Matrix<double, 6, 6>;
     using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-    /// nodes: node count; dofToFree: 6N -> free index (in the numbering of `upper`) or -1;
-    /// upper: the pattern of the upper triangle of the tangent.
-    void analyze(int nodes, const std::vector<int>& dofToFree, const SparseMatrix& upper);
-    /// Numeric factorisation of `upper` (same pattern); false if a pivot block is singular or not
-    /// finite.
-    bool factorize(const SparseMatrix& upper);
-    /// Solves A x = b in place (b in the free numbering of `upper`).
-    void solveInPlace(Eigen::VectorXd& b);
+    /// Allocates the storage for a structure (once per workspace).
+    void allocate(const FeBlockStructure& s, bool nonSymmetric);
+
+    /// Block b (column-major 6x6): diagonal blocks 0..positions-1 (elimination order), then the
+    /// off-diagonal blocks (rows: the later-eliminated node).
+    double* block(int b) { return m_blocks[static_cast<std::size_t>(b)].data(); }
+    const double* block(int b) const { return m_blocks[static_cast<std::size_t>(b)].data(); }
+    Matrix6d& matrix(int b) { return m_blocks[static_cast<std::size_t>(b)]; }
+    const Matrix6d& matrix(int b) const { return m_blocks[static_cast<std::size_t>(b)]; }
+
+    /// Zeroes every block (before an assembly).
+    void setZero();
+    /// Multiplies by `factor` every block (the effective tangent cK K of an implicit step).
+    void scale(double factor);
+
+    /// out(6N, node-major) = K v (before factorize(); K as assembled, fixed DOFs not masked; the
+    /// rows of fully fixed nodes are left unchanged).
+    void multiply(const FeBlockStructure& s, const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
+
+    /// Factorises in place. False if a pivot is zero or not finite.
+    bool factorize(const FeBlockStructure& s);
+    /// Solves K x = b in place (b: 6N node-major; the entries of fixed DOFs must be 0 and stay 0).
+    void solveInPlace(const FeBlockStructure& s, Eigen::VectorXd& b) const;
+
+    bool nonSymmetric() const { return m_nonSymmetric; }
 
 private:
-    int m_n = 0;
-    std::vector<int> m_dofToFree;    ///< 6N
-    std::vector<int> m_order;        ///< elimination position -> node
-    std::vector<int> m_nbrStart;     ///< per position: start in m_nbrNode / m_nbrSlot
-    std::vector<int> m_nbrNode;      ///< later-eliminated neighbour nodes
-    std::vector<int> m_nbrSlot;      ///< block index of (neighbour, node) in m_blocks
-    std::vector<int> m_updStart;     ///< per position: start in m_upd
-    std::vector<int> m_upd;          ///< triples (ka, kb, target): block target -= L_ka A_kb^T
-    std::vector<int> m_gather;       ///< per nonzero of upper: entry in m_blocks (block*36+c*6+r)
-    std::vector<int> m_gatherMirror; ///< mirrored entry of a diagonal block, or -1
-    std::vector<int> m_fixedEntries; ///< diagonal entries of fixed DOFs (identity)
-    /// Node blocks 0..N-1 (diagonal, then D^-1 after factorize), then the off-diagonal slots
-    /// (rows: later-eliminated node, columns: earlier; then L).
+    bool factorizeSymmetric(const FeBlockStructure& s);
+    bool factorizeGeneral(const FeBlockStructure& s);
+    void mask(const FeBlockStructure& s);
+
+    bool m_nonSymmetric = false;
     std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_blocks;
-    std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_tmp; ///< scratch L blocks
-    std::vector<Vector6d, Eigen::aligned_allocator<Vector6d>> m_y;   ///< per node
-    int m_maxNbr = 0;
+    std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_upper; ///< LU: upper blocks
+    std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_tmp;   ///< scaled V blocks
+    std::vector<Vector6d, Eigen::aligned_allocator<Vector6d>> m_dinv;  ///< per position: 1/D
 };
 
 } // namespace spine::engine

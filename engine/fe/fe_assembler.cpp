@@ -1,9 +1,11 @@
 #include "engine/fe/fe_assembler.h"
 
 #include "engine/fe/beam_element.h"
+#include "engine/fe/fe_simd.h"
 #include "engine/fe/so3.h"
 #include "engine/fe/truss_element.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace spine::engine {
@@ -12,62 +14,196 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-// Transforms an element's point-DOF gradient g and Hessian H (end k: rows 6k..6k+5 = dp, dth) to
-// the DOFs of the end nodes, given the world offsets rho_k of the points from their nodes: dp = dx
-// - [rho]x dth. Adds the geometric term of the rotating offsets.
-void toNodeDofs(const Vector3d& rho0, const Vector3d& rho1, Vector12d& g, Matrix12d* H) {
-    const Vector3d* rho[2] = {&rho0, &rho1};
-    for (int k = 0; k < 2; ++k) {
-        const Vector3d& r = *rho[k];
-        if (r.squaredNorm() == 0.0) {
-            continue;
-        }
-        const int p = 6 * k;
-        const int t = p + 3;
-        const Vector3d f = g.segment<3>(p);
-        g.segment<3>(t) += r.cross(f);
-        if (H != nullptr) {
-            const Matrix3d S = skew(r);
-            // Rows: H_t += S H_p ; columns: H_t -= H_p S  (T^T H T with T = [I -S; 0 I]).
-            H->middleRows<3>(t) += S * H->middleRows<3>(p);
-            H->middleCols<3>(t) -= H->middleCols<3>(p) * S;
-            H->block<3, 3>(t, t) +=
-                0.5 * (f * r.transpose() + r * f.transpose()) - f.dot(r) * Matrix3d::Identity();
-        }
+// Block b += c * m at rows r0, columns c0 (column-major 6x6 storage).
+SPINE_FE_INLINE void add3(double* b, int r0, int c0, double c, const Matrix3d& m) {
+    for (int j = 0; j < 3; ++j) {
+        double* col = b + 6 * (c0 + j) + r0;
+        col[0] += c * m(0, j);
+        col[1] += c * m(1, j);
+        col[2] += c * m(2, j);
     }
 }
 
-void scatter(const FeModel& model, int n0, int n1, const Vector12d& g, const Matrix12d* H,
-             const int* map, double cK, FeWorkspace& ws) {
-    ws.fint.segment<6>(6 * n0) += g.head<6>();
-    ws.fint.segment<6>(6 * n1) += g.tail<6>();
-    if (H == nullptr) {
+// Block b += c * m^T at rows r0, columns c0.
+SPINE_FE_INLINE void add3t(double* b, int r0, int c0, double c, const Matrix3d& m) {
+    for (int j = 0; j < 3; ++j) {
+        double* col = b + 6 * (c0 + j) + r0;
+        col[0] += c * m(j, 0);
+        col[1] += c * m(j, 1);
+        col[2] += c * m(j, 2);
+    }
+}
+
+// The element's node blocks (rows/columns x, th of each end) from its chord-form tangent and end
+// offsets rho_k (world; S_k = [rho_k]x): dp_k = dx_k - S_k dth_k. See docs/fe.md (assembly).
+struct NodeBlocks {
+    Matrix3d x1x1, x1t1, t1t1; // diagonal block of end 0's node (x1x1 = Hdd)
+    Matrix3d x2t2, t2t2;       // diagonal block of end 1's node (x2x2 = Hdd)
+    Matrix3d x2t1, t2x1, t2t1; // off-diagonal block, rows end 1, columns end 0 (x2x1 = -Hdd)
+};
+
+// The chord tangent as 3x3 blocks (the general path, for elements with offset ends).
+struct ChordBlocks {
+    Matrix3d dd, d1, d2, t11, t12, t22;
+};
+
+SPINE_FE_INLINE void chordBlocks(const BeamChordTangent& H, ChordBlocks& b) {
+    b.dd = H.block(0, 0);
+    b.d1 = H.block(0, 1);
+    b.d2 = H.block(0, 2);
+    b.t11 = H.block(1, 1);
+    b.t12 = H.block(1, 2);
+    b.t22 = H.block(2, 2);
+}
+
+SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, const Vector3d& rho1,
+                  bool off0, bool off1, const Vector3d& gd, NodeBlocks& nb) {
+    nb.x1x1 = H.dd;
+    if (!off0 && !off1) {
+        nb.x1t1 = -H.d1;
+        nb.t1t1 = H.t11;
+        nb.x2t2 = H.d2;
+        nb.t2t2 = H.t22;
+        nb.x2t1 = H.d1;
+        nb.t2x1 = -H.d2.transpose();
+        nb.t2t1 = H.t12.transpose();
         return;
     }
-    double* values = ws.K.valuePtr();
-    for (int i = 0; i < 12; ++i) {
-        for (int j = 0; j < 12; ++j) {
-            const int pos = map[12 * i + j];
-            if (pos >= 0) {
-                values[pos] += cK * (*H)(i, j);
-            }
-        }
+    // X1 = Hdd S1 + Hd1, X2 = Hd2 - Hdd S2.
+    Matrix3d X1 = H.d1;
+    Matrix3d X2 = H.d2;
+    nb.t1t1 = H.t11;
+    nb.t2t2 = H.t22;
+    nb.t2t1 = H.t12.transpose();
+    if (off0) {
+        const Matrix3d S1 = skew(rho0);
+        X1.noalias() += H.dd * S1;
+        // t1t1 = S1^T X1 + Hd1^T S1 + H11 + geometric term of the rotating offset (point force
+        // -gd on end 0).
+        nb.t1t1.noalias() -= S1 * X1;
+        nb.t1t1.noalias() += H.d1.transpose() * S1;
+        const Vector3d f = -gd;
+        nb.t1t1 += 0.5 * (f * rho0.transpose() + rho0 * f.transpose()) -
+                   f.dot(rho0) * Matrix3d::Identity();
+        nb.t2t1.noalias() += H.d2.transpose() * S1;
     }
-    (void)model;
+    if (off1) {
+        const Matrix3d S2 = skew(rho1);
+        X2.noalias() -= H.dd * S2;
+        nb.t2t2.noalias() += S2 * X2;
+        nb.t2t2.noalias() -= H.d2.transpose() * S2;
+        nb.t2t2 += 0.5 * (gd * rho1.transpose() + rho1 * gd.transpose()) -
+                   gd.dot(rho1) * Matrix3d::Identity();
+        nb.t2t1.noalias() += S2 * X1;
+    }
+    nb.x1t1 = -X1;
+    nb.x2t2 = X2;
+    nb.x2t1 = X1;
+    nb.t2x1 = -X2.transpose();
 }
 
-void addNodeBlock(const FeModel& model, int node, int row, int col, const Matrix3d& b,
-                  FeWorkspace& ws) {
-    const int* map = &model.nodeMap[static_cast<std::size_t>(36 * node)];
-    double* values = ws.K.valuePtr();
-    for (int i = 0; i < 3; ++i) {
+SPINE_FE_INLINE void scatterBlocks(const NodeBlocks& nb, const FeElementBlocks& eb, double cK, BlockLdlt& K) {
+    if (eb.diag0 >= 0) {
+        double* b = K.block(eb.diag0);
+        add3(b, 0, 0, cK, nb.x1x1);
+        add3(b, 0, 3, cK, nb.x1t1);
+        add3t(b, 3, 0, cK, nb.x1t1);
+        add3(b, 3, 3, cK, nb.t1t1);
+    }
+    if (eb.diag1 >= 0) {
+        double* b = K.block(eb.diag1);
+        add3(b, 0, 0, cK, nb.x1x1);
+        add3(b, 0, 3, cK, nb.x2t2);
+        add3t(b, 3, 0, cK, nb.x2t2);
+        add3(b, 3, 3, cK, nb.t2t2);
+    }
+    if (eb.off >= 0) {
+        double* b = K.block(eb.off);
+        if (eb.offRowsEnd1) { // [x2x1 x2t1; t2x1 t2t1]
+            add3(b, 0, 0, -cK, nb.x1x1);
+            add3(b, 0, 3, cK, nb.x2t1);
+            add3(b, 3, 0, cK, nb.t2x1);
+            add3(b, 3, 3, cK, nb.t2t1);
+        } else { // the transpose: rows end 0
+            add3(b, 0, 0, -cK, nb.x1x1);
+            add3t(b, 0, 3, cK, nb.t2x1);
+            add3t(b, 3, 0, cK, nb.x2t1);
+            add3t(b, 3, 3, cK, nb.t2t1);
+        }
+    }
+}
+
+using simd::load2;
+using simd::load4;
+using simd::store2;
+using simd::store4;
+using simd::V2;
+using simd::V4;
+
+// col[0..5] += [a0 a1 a2 b0 b1 b2] (two padded 3-blocks into one 6-row column).
+SPINE_FE_INLINE void addColumn(double* col, V4 a, V4 b) {
+#if defined(__clang__)
+    const V4 lo = __builtin_shufflevector(a, b, 0, 1, 2, 4);
+#else
+    typedef long long V4i __attribute__((vector_size(32)));
+    const V4 lo = __builtin_shuffle(a, b, V4i{0, 1, 2, 4});
+#endif
+    const V2 hi = {b[1], b[2]};
+    store4(col, load4(col) + lo);
+    store2(col + 4, load2(col + 4) + hi);
+}
+
+// Scatters cK times the tangent of an element without offsets straight from the chord tangent's
+// padded columns: with d = x2 - x1 the node blocks are [Hdd -Hd1; -H1d H11] (end 0),
+// [Hdd Hd2; H2d H22] (end 1) and [-Hdd Hd1; -H2d H21] (rows end 1, columns end 0).
+SPINE_FE_INLINE void scatterChord(const BeamChordTangent& H, const FeElementBlocks& eb, double cK,
+                                  BlockLdlt& K) {
+    const auto& c = H.c;
+    const double m = -cK;
+    if (eb.diag0 >= 0) {
+        double* b = K.block(eb.diag0);
         for (int j = 0; j < 3; ++j) {
-            const int pos = map[6 * (row + i) + col + j];
-            if (pos >= 0) {
-                values[pos] += b(i, j);
+            addColumn(b + 6 * j, cK * load4(c[j][0]), m * load4(c[j][1]));
+            addColumn(b + 6 * (3 + j), m * load4(c[3 + j][0]), cK * load4(c[3 + j][1]));
+        }
+    }
+    if (eb.diag1 >= 0) {
+        double* b = K.block(eb.diag1);
+        for (int j = 0; j < 3; ++j) {
+            addColumn(b + 6 * j, cK * load4(c[j][0]), cK * load4(c[j][2]));
+            addColumn(b + 6 * (3 + j), cK * load4(c[6 + j][0]), cK * load4(c[6 + j][2]));
+        }
+    }
+    if (eb.off >= 0) {
+        double* b = K.block(eb.off);
+        if (eb.offRowsEnd1) {
+            for (int j = 0; j < 3; ++j) {
+                addColumn(b + 6 * j, m * load4(c[j][0]), m * load4(c[j][2]));
+                addColumn(b + 6 * (3 + j), cK * load4(c[3 + j][0]), cK * load4(c[3 + j][2]));
+            }
+        } else {
+            for (int j = 0; j < 3; ++j) {
+                addColumn(b + 6 * j, m * load4(c[j][0]), cK * load4(c[j][1]));
+                addColumn(b + 6 * (3 + j), m * load4(c[6 + j][0]), cK * load4(c[6 + j][1]));
             }
         }
     }
+}
+
+// Node-local 3x3 block (rows r0, columns c0) of node `node`'s diagonal block.
+SPINE_FE_INLINE void addNodeBlock(const FeModel& model, BlockLdlt& K, int node, int r0, int c0, double c,
+                         const Matrix3d& m) {
+    const int p = model.blocks.position[static_cast<std::size_t>(node)];
+    if (p >= 0) {
+        add3(K.block(p), r0, c0, c, m);
+    }
+}
+
+inline Matrix3d rotatedTriad(const Matrix3d& R, const Matrix3d& Q, bool identity) {
+    if (identity) {
+        return R;
+    }
+    return R * Q;
 }
 
 } // namespace
@@ -77,70 +213,154 @@ Vector3d FeAssembler::pointOf(const FeModel&, const FeState& state, const FeEnd&
            state.R[static_cast<std::size_t>(end.node)] * end.offset;
 }
 
-bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspace& ws,
-                           const Options& options) {
-    ws.fint.setZero();
-    ws.fext.setZero();
-    const bool tangent = options.tangent;
-    const double cK = options.stiffnessFactor;
-    if (tangent) {
-        std::fill(ws.K.valuePtr(), ws.K.valuePtr() + ws.K.nonZeros(), 0.0);
-    }
-    ws.energies.strain = 0;
-    ws.energies.spring = 0;
-    ws.energies.external = 0;
-    double forceScale2 = 0;
+namespace {
 
-    Vector12d g;
-    Matrix12d H;
-    Matrix12d* Hp = tangent ? &H : nullptr;
+void zeroDoubles(double* x, std::size_t n) {
+    simd::zero(x, n);
+}
+
+void copyDoubles(double* dst, const double* src, std::size_t n) {
+    simd::copy(dst, src, n);
+}
+
+// True if every entry is finite (x * 0 is NaN for NaN and +-Inf).
+SPINE_FE_HOT bool allFiniteDoubles(const double* __restrict x, std::size_t n) {
+    double acc = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        acc += x[i] * 0.0;
+    }
+    return acc == 0.0;
+}
+
+// The beams and trusses: ws.fintElements, ws.energies.strain, ws.internalForceScale and, if
+// tangent, the block tangent (zeroed first) scaled by cK.
+SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, FeWorkspace& ws,
+                                   bool tangent, double cK) {
+    zeroDoubles(ws.fintElements.data(), static_cast<std::size_t>(ws.fintElements.size()));
+    BlockLdlt& K = ws.blockSolver;
+    if (tangent) {
+        K.setZero();
+    }
+    double strain = 0;
+    double forceScale2 = 0;
+    double* fint = ws.fintElements.data();
+
+    BeamChordForce f;
+    BeamChordTangent H;
+    ChordBlocks cb;
+    NodeBlocks nb;
+    BeamChordTangent* Hp = tangent ? &H : nullptr;
 
     // Beams.
     for (std::size_t e = 0; e < model.beams.size(); ++e) {
         const FeBeam& b = model.beams[e];
         const auto n0 = static_cast<std::size_t>(b.end[0].node);
         const auto n1 = static_cast<std::size_t>(b.end[1].node);
-        const Vector3d rho0 = state.R[n0] * b.end[0].offset;
-        const Vector3d rho1 = state.R[n1] * b.end[1].offset;
-        const Matrix3d T0 = state.R[n0] * b.Q[0];
-        const Matrix3d T1 = state.R[n1] * b.Q[1];
-        const Vector3d d = b.nodeChord0 + (state.u[n1] - state.u[n0]) + (rho1 - rho0);
-        ws.energies.strain += evaluateBeamChord(b.section, d, T0, T1, g, Hp);
-        forceScale2 += g.head<3>().squaredNorm();
-        toNodeDofs(rho0, rho1, g, Hp);
-        scatter(model, b.end[0].node, b.end[1].node, g, Hp, &model.beamMap[144 * e], cK, ws);
+        const Matrix3d& R0 = state.R[n0];
+        const Matrix3d& R1 = state.R[n1];
+        Vector3d rho0 = Vector3d::Zero();
+        Vector3d rho1 = Vector3d::Zero();
+        Vector3d d = b.nodeChord0 + (state.u[n1] - state.u[n0]);
+        if (b.offset[0]) {
+            rho0.noalias() = R0 * b.end[0].offset;
+            d -= rho0;
+        }
+        if (b.offset[1]) {
+            rho1.noalias() = R1 * b.end[1].offset;
+            d += rho1;
+        }
+        Vector3d t12, t13, t22, t23;
+        if (b.identityQ[0]) {
+            t12 = R0.col(1);
+            t13 = R0.col(2);
+        } else {
+            t12.noalias() = R0 * b.Q[0].col(1);
+            t13.noalias() = R0 * b.Q[0].col(2);
+        }
+        if (b.identityQ[1]) {
+            t22 = R1.col(1);
+            t23 = R1.col(2);
+        } else {
+            t22.noalias() = R1 * b.Q[1].col(1);
+            t23.noalias() = R1 * b.Q[1].col(2);
+        }
+        strain += evaluateBeamKernel(b.stiffness, d, t12, t13, t22, t23, f, Hp);
+        forceScale2 += f.gd.squaredNorm();
+        double* f0 = fint + 6 * n0;
+        double* f1 = fint + 6 * n1;
+        Vector3d m0 = f.g1;
+        Vector3d m1 = f.g2;
+        if (b.offset[0]) {
+            m0 -= rho0.cross(f.gd);
+        }
+        if (b.offset[1]) {
+            m1 += rho1.cross(f.gd);
+        }
+        for (int k = 0; k < 3; ++k) {
+            f0[k] -= f.gd(k);
+            f0[3 + k] += m0(k);
+            f1[k] += f.gd(k);
+            f1[3 + k] += m1(k);
+        }
+        if (tangent) {
+            if (!b.offset[0] && !b.offset[1]) {
+                scatterChord(H, model.beamBlocks[e], cK, K);
+            } else {
+                chordBlocks(H, cb);
+                toNodeBlocks(cb, rho0, rho1, b.offset[0], b.offset[1], f.gd, nb);
+                scatterBlocks(nb, model.beamBlocks[e], cK, K);
+            }
+        }
     }
 
-    // Trusses.
+    // Trusses: chord tangent k (3x3) only.
+    ChordBlocks Ht;
+    if (tangent) {
+        Ht.d1.setZero();
+        Ht.d2.setZero();
+        Ht.t11.setZero();
+        Ht.t12.setZero();
+        Ht.t22.setZero();
+    }
     for (std::size_t e = 0; e < model.trusses.size(); ++e) {
         const FeTruss& t = model.trusses[e];
         const auto n0 = static_cast<std::size_t>(t.end[0].node);
         const auto n1 = static_cast<std::size_t>(t.end[1].node);
         const Vector3d rho0 = state.R[n0] * t.end[0].offset;
         const Vector3d rho1 = state.R[n1] * t.end[1].offset;
-        Matrix3d k;
         const Vector3d d = t.nodeChord0 + (state.u[n1] - state.u[n0]) + (rho1 - rho0);
         const TrussResult r = evaluateTrussChord(d, t.EA, t.L0, t.tensionOnly,
-                                                 tangent ? &k : nullptr, t.toeStrain, t.pretension);
+                                                 tangent ? &Ht.dd : nullptr, t.toeStrain,
+                                                 t.pretension);
         if (!r.active) {
             continue; // slack
         }
-        ws.energies.strain += r.energy;
+        strain += r.energy;
         forceScale2 += r.force * r.force;
-        g.setZero();
-        g.segment<3>(0) = -r.force * r.direction;
-        g.segment<3>(6) = r.force * r.direction;
+        const Vector3d gd = r.force * r.direction;
+        const Vector3d m0 = -rho0.cross(gd);
+        const Vector3d m1 = rho1.cross(gd);
+        ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n0)) -= gd;
+        ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n0 + 3)) += m0;
+        ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n1)) += gd;
+        ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n1 + 3)) += m1;
         if (tangent) {
-            H.setZero();
-            H.block<3, 3>(0, 0) = k;
-            H.block<3, 3>(6, 6) = k;
-            H.block<3, 3>(0, 6) = -k;
-            H.block<3, 3>(6, 0) = -k;
+            toNodeBlocks(Ht, rho0, rho1, t.end[0].offset.squaredNorm() > 0,
+                         t.end[1].offset.squaredNorm() > 0, gd, nb);
+            scatterBlocks(nb, model.trussBlocks[e], cK, K);
         }
-        toNodeDofs(rho0, rho1, g, Hp);
-        scatter(model, t.end[0].node, t.end[1].node, g, Hp, &model.trussMap[144 * e], cK, ws);
     }
+    ws.energies.strain = strain;
+    ws.internalForceScale = std::sqrt(forceScale2);
+}
 
+// The load terms of the configuration (x, R) with load scale lambda and spring inputs: the spring
+// forces (fint = fintElements + springs), the applied loads (fext) and their energies.
+void assembleLoadForces(const FeModel& model, const FeState& state, FeWorkspace& ws) {
+    copyDoubles(ws.fint.data(), ws.fintElements.data(), static_cast<std::size_t>(ws.fint.size()));
+    zeroDoubles(ws.fext.data(), static_cast<std::size_t>(ws.fext.size()));
+    ws.energies.spring = 0;
+    ws.energies.external = 0;
     // Virtual springs (haptic coupling): energy 1/2 k |p - y|^2.
     for (std::size_t s = 0; s < model.springs.size(); ++s) {
         const double k = state.springStiffness[s];
@@ -151,38 +371,21 @@ bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspa
         const auto n = static_cast<std::size_t>(at.node);
         const Vector3d rho = state.R[n] * at.offset;
         const Vector3d d = state.x[n] + rho - state.springTarget[s];
-        const Vector3d f = k * d;
+        const Vector3d fs = k * d;
         ws.energies.spring += 0.5 * k * d.squaredNorm();
-        ws.fint.segment<3>(static_cast<Eigen::Index>(6 * n)) += f;
-        ws.fint.segment<3>(static_cast<Eigen::Index>(6 * n + 3)) += rho.cross(f);
-        if (tangent) {
-            const Matrix3d S = skew(rho);
-            const int node = at.node;
-            addNodeBlock(model, node, 0, 0, cK * k * Matrix3d::Identity(), ws);
-            addNodeBlock(model, node, 0, 3, -cK * k * S, ws);
-            addNodeBlock(model, node, 3, 0, cK * k * S, ws);
-            const Matrix3d geo = 0.5 * (f * rho.transpose() + rho * f.transpose()) -
-                                 f.dot(rho) * Matrix3d::Identity();
-            addNodeBlock(model, node, 3, 3, cK * (-k * S * S + geo), ws);
-        }
+        ws.fint.segment<3>(static_cast<Eigen::Index>(6 * n)) += fs;
+        ws.fint.segment<3>(static_cast<Eigen::Index>(6 * n + 3)) += rho.cross(fs);
     }
-
-    // Applied loads, scaled by the load scale.
     const double lambda = state.loadScale;
-    for (const FeForce& f : model.forces) {
-        const auto n = static_cast<std::size_t>(f.at.node);
-        const Vector3d rho = state.R[n] * f.at.offset;
-        const Vector3d F = lambda * (f.follower ? Vector3d(state.R[n] * f.force) : f.force);
+    for (const FeForce& fo : model.forces) {
+        const auto n = static_cast<std::size_t>(fo.at.node);
+        const Vector3d rho = state.R[n] * fo.at.offset;
+        const Vector3d F = lambda * (fo.follower ? Vector3d(state.R[n] * fo.force) : fo.force);
         ws.fext.segment<3>(static_cast<Eigen::Index>(6 * n)) += F;
         ws.fext.segment<3>(static_cast<Eigen::Index>(6 * n + 3)) += rho.cross(F);
-        if (!f.follower) {
-            const Vector3d p0 = model.X0[n] + model.R0[n] * f.at.offset;
+        if (!fo.follower) {
+            const Vector3d p0 = model.X0[n] + model.R0[n] * fo.at.offset;
             ws.energies.external -= F.dot(state.x[n] + rho - p0);
-            if (tangent && rho.squaredNorm() > 0) {
-                const Matrix3d geo = 0.5 * (F * rho.transpose() + rho * F.transpose()) -
-                                     F.dot(rho) * Matrix3d::Identity();
-                addNodeBlock(model, f.at.node, 3, 3, -cK * geo, ws);
-            }
         }
     }
     for (const FeMoment& m : model.moments) {
@@ -198,31 +401,165 @@ bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspa
             ws.energies.external -= F.dot(state.x[n] - model.X0[n]);
         }
     }
+}
 
-    ws.internalForceScale = std::sqrt(forceScale2);
+// sign * cK * the tangent terms of the springs and of the applied loads at the configuration
+// (x, R), load scale lambda and spring inputs (targets, stiffness). In the exponential chart the
+// tangent of the residual is the symmetric Hessian of the elastic energy plus -1/2 [tau]x per node
+// (tau: the node's residual moment, zero at equilibrium) plus, per load,
+// K_load = -d(fext)/d(q) - 1/2 [m_ext]x: a dead force at an offset gives the symmetric
+// (F.rho) I - sym(F rho^T); a dead moment M0 gives -1/2 [M0]x; a follower moment M gives
+// +1/2 [M]x; a follower force F at rho gives [F]x (translation-rotation) and +1/2 [rho x F]x.
+// With these Newton converges quadratically (tests FollowerLoads.*, Tangent.*).
+void addLoadTangent(const FeModel& model, const std::vector<Vector3d>& x,
+                    const std::vector<Matrix3d>& R, double lambda,
+                    const std::vector<Vector3d>& springTarget,
+                    const std::vector<double>& springStiffness, double c, BlockLdlt& K) {
+    for (std::size_t s = 0; s < model.springs.size(); ++s) {
+        const double k = springStiffness[s];
+        if (k <= 0) {
+            continue;
+        }
+        const FeEnd& at = model.springs[s].at;
+        const auto n = static_cast<std::size_t>(at.node);
+        const Vector3d rho = R[n] * at.offset;
+        const Vector3d fs = k * (x[n] + rho - springTarget[s]);
+        const Matrix3d S = skew(rho);
+        const int node = at.node;
+        addNodeBlock(model, K, node, 0, 0, c * k, Matrix3d::Identity());
+        addNodeBlock(model, K, node, 0, 3, -c * k, S);
+        addNodeBlock(model, K, node, 3, 0, c * k, S);
+        const Matrix3d geo = 0.5 * (fs * rho.transpose() + rho * fs.transpose()) -
+                             fs.dot(rho) * Matrix3d::Identity();
+        addNodeBlock(model, K, node, 3, 3, c, Matrix3d(-k * S * S + geo));
+    }
+    for (const FeForce& fo : model.forces) {
+        const auto n = static_cast<std::size_t>(fo.at.node);
+        const Vector3d rho = R[n] * fo.at.offset;
+        const Vector3d F = lambda * (fo.follower ? Vector3d(R[n] * fo.force) : fo.force);
+        if (!fo.follower) {
+            if (rho.squaredNorm() > 0) {
+                const Matrix3d geo = 0.5 * (F * rho.transpose() + rho * F.transpose()) -
+                                     F.dot(rho) * Matrix3d::Identity();
+                addNodeBlock(model, K, fo.at.node, 3, 3, -c, geo);
+            }
+        } else {
+            addNodeBlock(model, K, fo.at.node, 0, 3, c, skew(F));
+            addNodeBlock(model, K, fo.at.node, 3, 3, 0.5 * c, skew(rho.cross(F)));
+        }
+    }
+    for (const FeMoment& m : model.moments) {
+        const auto n = static_cast<std::size_t>(m.node);
+        const Vector3d M = lambda * (m.follower ? Vector3d(R[n] * m.moment) : m.moment);
+        addNodeBlock(model, K, m.node, 3, 3, (m.follower ? 0.5 : -0.5) * c, skew(M));
+    }
+}
+
+bool finiteForces(const FeWorkspace& ws) {
+    return allFiniteDoubles(ws.fint.data(), static_cast<std::size_t>(ws.fint.size())) &&
+           allFiniteDoubles(ws.fext.data(), static_cast<std::size_t>(ws.fext.size()));
+}
+
+} // namespace
+
+bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspace& ws,
+                           const Options& options) {
+    ws.lastEvaluation.valid = false;
+    const bool tangent = options.tangent;
+    const double cK = options.stiffnessFactor;
+    assembleElements(model, state, ws, tangent, cK);
     if (tangent && options.massFactor != 0.0) {
         addMassToTangent(model, state, options.massFactor, ws);
     }
-    return ws.fint.allFinite() && ws.fext.allFinite();
+    assembleLoadForces(model, state, ws);
+    if (tangent) {
+        addLoadTangent(model, state.x, state.R, state.loadScale, state.springTarget,
+                       state.springStiffness, cK, ws.blockSolver);
+    }
+    if (tangent && options.sparseTangent) {
+        fillSparseTangent(model, ws);
+    }
+    return finiteForces(ws);
+}
+
+bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
+                                   double cK, double cM) {
+    FeWorkspace::Evaluation& ev = ws.lastEvaluation;
+    bool reuse = ev.valid && ev.cK == cK && ev.cM == cM;
+    for (std::size_t n = 0; reuse && n < state.x.size(); ++n) {
+        reuse = state.u[n] == ev.u[n] && state.x[n] == ev.x[n] && state.R[n] == ev.R[n];
+    }
+    ev.valid = false;
+    if (reuse) {
+        // The blocks hold the last evaluation's tangent (elements, mass, old load terms).
+        addLoadTangent(model, ev.x, ev.R, ev.loadScale, ev.springTarget, ev.springStiffness, -cK,
+                       ws.blockSolver);
+        ws.energies.strain = ev.strain;
+        ws.internalForceScale = ev.forceScale;
+    } else {
+        assembleElements(model, state, ws, true, cK);
+        addMassToTangent(model, state, cM, ws);
+    }
+    assembleLoadForces(model, state, ws);
+    addLoadTangent(model, state.x, state.R, state.loadScale, state.springTarget,
+                   state.springStiffness, cK, ws.blockSolver);
+    return finiteForces(ws);
+}
+
+void FeAssembler::recordImplicitEvaluation(const FeState& state, FeWorkspace& ws, double cK,
+                                           double cM) {
+    FeWorkspace::Evaluation& ev = ws.lastEvaluation;
+    std::copy(state.u.begin(), state.u.end(), ev.u.begin());
+    std::copy(state.x.begin(), state.x.end(), ev.x.begin());
+    std::copy(state.R.begin(), state.R.end(), ev.R.begin());
+    std::copy(state.springTarget.begin(), state.springTarget.end(), ev.springTarget.begin());
+    std::copy(state.springStiffness.begin(), state.springStiffness.end(),
+              ev.springStiffness.begin());
+    ev.loadScale = state.loadScale;
+    ev.cK = cK;
+    ev.cM = cM;
+    ev.strain = ws.energies.strain;
+    ev.forceScale = ws.internalForceScale;
+    ev.valid = true;
 }
 
 void FeAssembler::addMassToTangent(const FeModel& model, const FeState& state, double cM,
                                    FeWorkspace& ws) {
-    for (std::size_t n = 0; n < model.X0.size(); ++n) {
-        const int node = static_cast<int>(n);
-        addNodeBlock(model, node, 0, 0, cM * model.mass[n] * Matrix3d::Identity(), ws);
-        const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
-        addNodeBlock(model, node, 3, 3, cM * Jw, ws);
+    const FeBlockStructure& bs = model.blocks;
+    for (int p = 0; p < bs.positions; ++p) {
+        const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
+        double* b = ws.blockSolver.block(p);
+        const double m = cM * model.mass[n];
+        b[0] += m;
+        b[7] += m;
+        b[14] += m;
+        const double j = model.isotropicInertia[n];
+        if (j >= 0) {
+            b[21] += cM * j;
+            b[28] += cM * j;
+            b[35] += cM * j;
+        } else {
+            const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
+            add3(b, 3, 3, cM, Jw);
+        }
     }
 }
 
 void FeAssembler::addMassTimes(const FeModel& model, const FeState& state,
                                const Eigen::VectorXd& in, double cM, Eigen::VectorXd& out) {
+    if (cM == 0.0) {
+        return;
+    }
     for (std::size_t n = 0; n < model.X0.size(); ++n) {
         const auto i = static_cast<Eigen::Index>(6 * n);
         out.segment<3>(i) += cM * model.mass[n] * in.segment<3>(i);
-        const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
-        out.segment<3>(i + 3) += cM * (Jw * in.segment<3>(i + 3));
+        const double j = model.isotropicInertia[n];
+        if (j >= 0) {
+            out.segment<3>(i + 3) += (cM * j) * in.segment<3>(i + 3);
+        } else {
+            const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
+            out.segment<3>(i + 3) += cM * (Jw * in.segment<3>(i + 3));
+        }
     }
 }
 
@@ -241,19 +578,70 @@ double FeAssembler::kineticEnergy(const FeModel& model, const FeState& state) {
 void FeAssembler::tangentTimes(const FeModel& model, const FeWorkspace& ws,
                                const Eigen::VectorXd& v, Eigen::VectorXd& out) {
     out.setZero();
-    const int* outer = ws.K.outerIndexPtr();
-    const int* inner = ws.K.innerIndexPtr();
-    const double* val = ws.K.valuePtr();
-    const auto& f2d = model.freeToDof;
-    for (int c = 0; c < ws.K.cols(); ++c) {
-        const int dc = f2d[static_cast<std::size_t>(c)];
-        for (int p = outer[c]; p < outer[c + 1]; ++p) {
-            const int r = inner[p];
-            const int dr = f2d[static_cast<std::size_t>(r)];
-            out[dr] += val[p] * v[dc];
-            if (r != c) {
-                out[dc] += val[p] * v[dr];
+    ws.blockSolver.multiply(model.blocks, v, out);
+    for (const int d : model.fixedDofs) {
+        out(d) = 0;
+    }
+}
+
+Eigen::MatrixXd FeAssembler::denseTangent(const FeModel& model, const FeWorkspace& ws) {
+    const int nf = model.freeDofCount();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nf, nf);
+    const FeBlockStructure& bs = model.blocks;
+    auto put = [&](int rowNode, int colNode, const BlockLdlt::Matrix6d& B) {
+        for (int i = 0; i < 6; ++i) {
+            const int fi = model.dofToFree[static_cast<std::size_t>(6 * rowNode + i)];
+            for (int j = 0; j < 6; ++j) {
+                const int fj = model.dofToFree[static_cast<std::size_t>(6 * colNode + j)];
+                if (fi >= 0 && fj >= 0) {
+                    K(fi, fj) += B(i, j);
+                }
             }
+        }
+    };
+    for (int p = 0; p < bs.positions; ++p) {
+        const int n = bs.order[static_cast<std::size_t>(p)];
+        put(n, n, ws.blockSolver.matrix(p));
+        for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
+             k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
+            const int a = bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
+            const BlockLdlt::Matrix6d& B =
+                ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]);
+            put(a, n, B);
+            put(n, a, B.transpose());
+        }
+    }
+    return K;
+}
+
+void FeAssembler::fillSparseTangent(const FeModel& model, FeWorkspace& ws) {
+    double* values = ws.K.valuePtr();
+    std::fill(values, values + ws.K.nonZeros(), 0.0);
+    const FeBlockStructure& bs = model.blocks;
+    // Adds half of entry (i, j) of block B (rows of node r, columns of node c) to the upper
+    // triangle: (i, j) and its mirror each contribute 1/2 (the symmetric part).
+    auto put = [&](int r, int c, const BlockLdlt::Matrix6d& B, bool mirror) {
+        for (int i = 0; i < 6; ++i) {
+            for (int j = 0; j < 6; ++j) {
+                const int di = 6 * r + i;
+                const int dj = 6 * c + j;
+                int pos = model.valueIndex(di, dj);
+                if (pos < 0) {
+                    pos = model.valueIndex(dj, di);
+                }
+                if (pos >= 0) {
+                    values[pos] += (mirror || di == dj ? 1.0 : 0.5) * B(i, j);
+                }
+            }
+        }
+    };
+    for (int p = 0; p < bs.positions; ++p) {
+        const int n = bs.order[static_cast<std::size_t>(p)];
+        put(n, n, ws.blockSolver.matrix(p), false);
+        for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
+             k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
+            const int a = bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
+            put(a, n, ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
         }
     }
 }

@@ -1,4 +1,7 @@
-// Assembly of internal/applied forces and of the tangent K_eff = cK K + cM M into the workspace.
+// Assembly of internal/applied forces and of the tangent K_eff = cK K + cM M into the workspace:
+// element kernels in chord form (beam_element.h), scattered straight into the 6x6 node blocks of
+// the block tangent (ws.blockSolver, structure FeModel::blocks). The tangent includes the load
+// stiffness of applied moments and follower forces (non-symmetric; FeModel::nonSymmetricTangent).
 #pragma once
 
 #include "engine/fe/fe_model.h"
@@ -12,14 +15,29 @@ struct FeAssembler {
         bool tangent = true;
         double stiffnessFactor = 1; ///< cK
         double massFactor = 0;      ///< cM
+        /// Also fill the scalar sparse upper triangle ws.K (free DOFs; slow: for checks and
+        /// tests; a non-symmetric tangent is symmetrised there).
+        bool sparseTangent = false;
     };
 
-    /// Fills ws.fint, ws.fext, ws.energies (potential parts) and, if requested, ws.K.
+    /// Fills ws.fint, ws.fext, ws.energies (potential parts) and, if requested, the tangent.
     /// Returns false if any force is not finite. Allocates nothing.
     static bool assemble(const FeModel& model, const FeState& state, FeWorkspace& ws,
                          const Options& options);
 
-    /// Adds cM * M (lumped, spatial) to the tangent in ws.K.
+    /// The implicit integrator's evaluation: as assemble() with the tangent cK K + cM M, except
+    /// that the element forces and tangent of the last recorded evaluation are reused when the
+    /// configuration and cK, cM are unchanged (a time step starts where the previous one ended);
+    /// the spring and load terms are always redone. Invalidates the record (the factorisation
+    /// that follows works in place).
+    static bool assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
+                                 double cK, double cM);
+    /// Records the evaluation just made by assembleImplicit (its blocks are not factorised) for
+    /// the next step.
+    static void recordImplicitEvaluation(const FeState& state, FeWorkspace& ws, double cK,
+                                         double cM);
+
+    /// Adds cM * M (lumped, spatial) to the block tangent.
     static void addMassToTangent(const FeModel& model, const FeState& state, double cM,
                                  FeWorkspace& ws);
 
@@ -30,9 +48,17 @@ struct FeAssembler {
     /// Kinetic energy 1/2 v^T M v.
     static double kineticEnergy(const FeModel& model, const FeState& state);
 
-    /// out(6N) = K v (v 6N, only free DOFs used) using the upper-triangular tangent in ws.K.
+    /// out(6N) = K v (v 6N, only free DOFs used; fixed rows of out are 0) with the assembled
+    /// block tangent (before it is factorised).
     static void tangentTimes(const FeModel& model, const FeWorkspace& ws, const Eigen::VectorXd& v,
                              Eigen::VectorXd& out);
+
+    /// The assembled block tangent as a dense matrix over the free DOFs (permuted free numbering,
+    /// as ws.rhs), non-symmetric terms included. For tests and checks.
+    static Eigen::MatrixXd denseTangent(const FeModel& model, const FeWorkspace& ws);
+
+    /// Copies the symmetric part of the assembled block tangent into ws.K.
+    static void fillSparseTangent(const FeModel& model, FeWorkspace& ws);
 
     /// World point of an attachment in the current state.
     static Eigen::Vector3d pointOf(const FeModel& model, const FeState& state, const FeEnd& end);

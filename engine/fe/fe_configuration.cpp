@@ -33,6 +33,39 @@ void FeConfiguration::applyIncrement(const FeModel& model, FeState& state,
     }
 }
 
+void FeConfiguration::applyIncrement6n(const FeModel& model, FeState& state,
+                                       const Eigen::VectorXd& delta6n, double alpha) {
+    const FeBlockStructure& bs = model.blocks;
+    for (int p = 0; p < bs.positions; ++p) {
+        const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
+        const auto i = static_cast<Eigen::Index>(6 * n);
+        Eigen::Vector3d dx = alpha * delta6n.segment<3>(i);
+        Eigen::Vector3d dth = alpha * delta6n.segment<3>(i + 3);
+        if (bs.partialIndex[static_cast<std::size_t>(p)] >= 0) {
+            for (int k = 0; k < 3; ++k) {
+                if (model.fixed[n][static_cast<std::size_t>(k)]) {
+                    dx(k) = 0;
+                }
+                if (model.fixed[n][static_cast<std::size_t>(k) + 3]) {
+                    dth(k) = 0;
+                }
+            }
+        }
+        state.u[n] += dx;
+        state.x[n] = model.X0[n] + state.u[n];
+        if (dth.squaredNorm() > 0) {
+            state.R[n] = expSo3(dth) * state.R[n];
+            orthonormalize(state.R[n]);
+        }
+    }
+}
+
+void FeConfiguration::maskFixed(const FeModel& model, Eigen::VectorXd& v6n) {
+    for (const int d : model.fixedDofs) {
+        v6n(d) = 0;
+    }
+}
+
 void FeConfiguration::imposeConstraints(const FeModel& model, FeState& state) {
     const double lambda = state.loadScale;
     for (std::size_t n = 0; n < state.x.size(); ++n) {

@@ -21,16 +21,18 @@ void accelerations(const FeModel& model, FeState& s, const Eigen::VectorXd& f, d
         const auto i = static_cast<Eigen::Index>(6 * n);
         const double m = model.mass[n];
         s.a.segment<3>(i) = m > 0 ? Vector3d(f.segment<3>(i) / (m * massScale)) : Vector3d::Zero();
+        const double j = model.isotropicInertia[n];
+        if (j >= 0) { // J = j I: no gyroscopic moment
+            s.a.segment<3>(i + 3) =
+                j > 0 ? Vector3d(f.segment<3>(i + 3) / (j * massScale)) : Vector3d::Zero();
+            continue;
+        }
         const Matrix3d Jw = s.R[n] * model.inertiaBody[n] * s.R[n].transpose();
         const Matrix3d Jinv = s.R[n] * model.inertiaBodyInv[n] * s.R[n].transpose();
         const Vector3d w = s.v.segment<3>(i + 3);
         s.a.segment<3>(i + 3) = Jinv * (f.segment<3>(i + 3) - w.cross(Jw * w)) / massScale;
     }
-    for (std::size_t d = 0; d < model.dofToFree.size(); ++d) {
-        if (model.dofToFree[d] < 0) {
-            s.a(static_cast<Eigen::Index>(d)) = 0;
-        }
-    }
+    FeConfiguration::maskFixed(model, s.a);
 }
 
 } // namespace
@@ -57,18 +59,32 @@ double FeExplicitIntegrator::stableTimeStep(const FeModel& model, const FeState&
         }
         inv(f) = 1.0 / std::sqrt(m);
     }
+    // Gershgorin row sums of |M^-1/2 K M^-1/2| over the free DOFs, from the node blocks.
     Eigen::VectorXd row = Eigen::VectorXd::Zero(nf);
-    const int* outer = ws.K.outerIndexPtr();
-    const int* inner = ws.K.innerIndexPtr();
-    const double* val = ws.K.valuePtr();
-    for (int c = 0; c < nf; ++c) {
-        for (int p = outer[c]; p < outer[c + 1]; ++p) {
-            const int r = inner[p];
-            const double v = std::abs(val[p]) * inv(r) * inv(c);
-            row(r) += v;
-            if (r != c) {
-                row(c) += v;
+    const FeBlockStructure& bs = model.blocks;
+    auto add = [&](int rowNode, int colNode, const BlockLdlt::Matrix6d& B, bool both) {
+        for (int i = 0; i < 6; ++i) {
+            const int fi = model.dofToFree[static_cast<std::size_t>(6 * rowNode + i)];
+            for (int j = 0; j < 6; ++j) {
+                const int fj = model.dofToFree[static_cast<std::size_t>(6 * colNode + j)];
+                if (fi < 0 || fj < 0) {
+                    continue;
+                }
+                const double v = std::abs(B(i, j)) * inv(fi) * inv(fj);
+                row(fi) += v;
+                if (both) {
+                    row(fj) += v;
+                }
             }
+        }
+    };
+    for (int p = 0; p < bs.positions; ++p) {
+        const int n = bs.order[static_cast<std::size_t>(p)];
+        add(n, n, ws.blockSolver.matrix(p), false);
+        for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
+             k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
+            const int a = bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
+            add(a, n, ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
         }
     }
     const double lambda = row.maxCoeff();
@@ -128,11 +144,7 @@ FeSolveReport FeExplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     FeAssembler::addMassTimes(m_model, state, state.v, -ra, ws.work6n);
     accelerations(m_model, state, ws.work6n, 1.0 + 0.5 * dt * ra);
     state.v += 0.5 * dt * state.a;
-    for (std::size_t d = 0; d < m_model.dofToFree.size(); ++d) {
-        if (m_model.dofToFree[d] < 0) {
-            state.v(static_cast<Eigen::Index>(d)) = 0;
-        }
-    }
+    FeConfiguration::maskFixed(m_model, state.v);
     ws.fintPrev = ws.fint;
     if (!finite || !state.v.allFinite() || !state.a.allFinite()) {
         state.assign(ws.backup);

@@ -2,6 +2,7 @@
 
 #include "engine/fe/fe_assembler.h"
 #include "engine/fe/fe_configuration.h"
+#include "engine/fe/fe_simd.h"
 #include "engine/fe/so3.h"
 
 #include <algorithm>
@@ -14,23 +15,8 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-// out(6N) += M a + gyroscopic(v)
-void addInertia(const FeModel& model, const FeState& s, Eigen::VectorXd& out) {
-    for (std::size_t n = 0; n < model.X0.size(); ++n) {
-        const auto i = static_cast<Eigen::Index>(6 * n);
-        out.segment<3>(i) += model.mass[n] * s.a.segment<3>(i);
-        const Matrix3d Jw = s.R[n] * model.inertiaBody[n] * s.R[n].transpose();
-        const Vector3d w = s.v.segment<3>(i + 3);
-        out.segment<3>(i + 3) += Jw * s.a.segment<3>(i + 3) + w.cross(Jw * w);
-    }
-}
-
 void zeroFixed(const FeModel& model, Eigen::VectorXd& v) {
-    for (std::size_t d = 0; d < model.dofToFree.size(); ++d) {
-        if (model.dofToFree[d] < 0) {
-            v(static_cast<Eigen::Index>(d)) = 0;
-        }
-    }
+    FeConfiguration::maskFixed(model, v);
 }
 
 } // namespace
@@ -70,64 +56,186 @@ void FeImplicitIntegrator::initialize(FeState& state, FeWorkspace& ws) const {
     zeroFixed(m_model, state.v);
 }
 
+namespace {
+
+struct NewmarkCoefficients {
+    double dt, al, b, g, ra, rb, bdt2, c2;
+};
+
+struct ResidualNorms {
+    double r2 = 0, fext2 = 0, fint2 = 0, inertia2 = 0;
+};
+
+// Newmark kinematics from the step increment (fixed DOFs: 0).
+SPINE_FE_HOT void newmarkKinematics(const FeModel& model, const NewmarkCoefficients& c,
+                                    const FeState& s0, FeState& state, const Eigen::VectorXd& D) {
+    const double* __restrict mask = model.freeMask.data();
+    const double* __restrict d = D.data();
+    const double* __restrict v0 = s0.v.data();
+    const double* __restrict a0 = s0.a.data();
+    double* __restrict v = state.v.data();
+    double* __restrict a = state.a.data();
+    const auto n = static_cast<std::size_t>(D.size());
+    const double ib = 1.0 / c.bdt2;
+    const double dt = c.dt;
+    const double c2 = c.c2;
+    const double g1 = dt * (1 - c.g);
+    const double g = dt * c.g;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a1 = (d[i] - dt * v0[i] - c2 * a0[i]) * ib;
+        a[i] = mask[i] * a1;
+        v[i] = mask[i] * (v0[i] + (g1 * a0[i] + g * a1));
+    }
+}
+
+// In one pass over the nodes: the inertia M a + gyro, the mass-proportional damping ra M v (added
+// to dampNew, which holds the stiffness part or 0), the HHT residual
+// r = (1+al) (fext - fint - damp) - al (fext_n - fint_n - damp_n) - inertia (fixed DOFs 0), and
+// the norms of the residual and of the reference forces.
+SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCoefficients& c,
+                                           const FeState& state, FeWorkspace& ws) {
+    const std::size_t nn = model.X0.size();
+    const double* __restrict v = state.v.data();
+    const double* __restrict a = state.a.data();
+    double* __restrict inertia = ws.work6n2.data(); // M a + gyro
+    double* __restrict damp = ws.dampNew.data();
+    // Inertia and mass-proportional damping, per node.
+    for (std::size_t n = 0; n < nn; ++n) {
+        const std::size_t i = 6 * n;
+        const double m = model.mass[n];
+        const double j = model.isotropicInertia[n];
+        if (j >= 0) { // J = j I: no gyroscopic moment
+            for (int k = 0; k < 6; ++k) {
+                const double mk = k < 3 ? m : j;
+                inertia[i + k] = mk * a[i + k];
+                damp[i + k] += c.ra * mk * v[i + k];
+            }
+            continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+            inertia[i + k] = m * a[i + k];
+            damp[i + k] += c.ra * m * v[i + k];
+        }
+        const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
+        const Vector3d w(v[i + 3], v[i + 4], v[i + 5]);
+        const Vector3d al3(a[i + 3], a[i + 4], a[i + 5]);
+        const Vector3d Jv = Jw * w;
+        const Vector3d in = Jw * al3 + w.cross(Jv);
+        for (int k = 0; k < 3; ++k) {
+            inertia[i + 3 + k] = in(k);
+            damp[i + 3 + k] += c.ra * Jv(k);
+        }
+    }
+    // Residual and norms (vectorised over the 6N entries).
+    const double* __restrict mask = model.freeMask.data();
+    const double* __restrict fext = ws.fext.data();
+    const double* __restrict fint = ws.fint.data();
+    const double* __restrict fextP = ws.fextPrev.data();
+    const double* __restrict fintP = ws.fintPrev.data();
+    const double* __restrict dampP = ws.dampPrev.data();
+    double* __restrict r = ws.residual6n.data();
+    const double al1 = 1 + c.al;
+    const double al = c.al;
+    double r2 = 0, fe2 = 0, fi2 = 0, in2 = 0;
+    for (std::size_t q = 0; q < 6 * nn; ++q) {
+        const double rq = mask[q] * (al1 * (fext[q] - fint[q] - damp[q]) - inertia[q] -
+                                     al * (fextP[q] - fintP[q] - dampP[q]));
+        r[q] = rq;
+        r2 += rq * rq;
+        fe2 += fext[q] * fext[q];
+        fi2 += fint[q] * fint[q];
+        in2 += inertia[q] * inertia[q];
+    }
+    ResidualNorms out;
+    out.r2 = r2;
+    out.fext2 = fe2;
+    out.fint2 = fi2;
+    out.inertia2 = in2;
+    return out;
+}
+
+// Configuration = start of the step + the step increment D (fixed components untouched).
+SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, FeState& state,
+                                       const Eigen::VectorXd& D) {
+    const FeBlockStructure& bs = model.blocks;
+    for (int p = 0; p < bs.positions; ++p) {
+        const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
+        const auto i = static_cast<Eigen::Index>(6 * n);
+        if (bs.partialIndex[static_cast<std::size_t>(p)] < 0) {
+            state.u[n] = s0.u[n] + D.segment<3>(i);
+            state.x[n] = model.X0[n] + state.u[n];
+            state.R[n] = expSo3(D.segment<3>(i + 3)) * s0.R[n];
+            continue;
+        }
+        const auto& fx = model.fixed[n];
+        for (int k = 0; k < 3; ++k) {
+            if (!fx[static_cast<std::size_t>(k)]) {
+                state.u[n](k) = s0.u[n](k) + D(i + k);
+                state.x[n](k) = model.X0[n](k) + state.u[n](k);
+            }
+        }
+        if (!(fx[3] && fx[4] && fx[5])) {
+            state.R[n] = expSo3(D.segment<3>(i + 3)) * s0.R[n];
+        }
+    }
+}
+
+SPINE_FE_HOT double maxAbs(const Eigen::VectorXd& v) {
+    double m = 0;
+    const double* p = v.data();
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+        m = std::max(m, std::abs(p[i]));
+    }
+    return m;
+}
+
+} // namespace
+
 FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const {
     FeSolveReport rep;
     rep.increments = 1;
-    const double dt = m_options.dt;
-    const double al = m_options.alpha;
-    const double b = m_beta;
-    const double g = m_gamma;
-    const double ra = m_model.spec().rayleighAlpha;
-    const double rb = m_model.spec().rayleighBeta;
-    const double cK = (1 + al) * (1 + rb * g / (b * dt));
-    const double cM = 1 / (b * dt * dt) + (1 + al) * ra * g / (b * dt);
+    NewmarkCoefficients c;
+    c.dt = m_options.dt;
+    c.al = m_options.alpha;
+    c.b = m_beta;
+    c.g = m_gamma;
+    c.ra = m_model.spec().rayleighAlpha;
+    c.rb = m_model.spec().rayleighBeta;
+    c.bdt2 = c.b * c.dt * c.dt;
+    c.c2 = c.dt * c.dt * (0.5 - c.b);
+    const double cK = (1 + c.al) * (1 + c.rb * c.g / (c.b * c.dt));
+    const double cM = 1 / (c.b * c.dt * c.dt) + (1 + c.al) * c.ra * c.g / (c.b * c.dt);
+    const FeBlockStructure& bs = m_model.blocks;
 
     ws.backup.assign(state);
     const FeState& s0 = ws.backup;
-    ws.stepDelta.setZero();
-    state.time = s0.time + dt;
+    ws.step6n.setZero();
+    state.time = s0.time + c.dt;
     FeConfiguration::imposeConstraints(m_model, state);
 
-    FeAssembler::Options opt; // pure K; scaled below
+    // The effective tangent cK K + cM M is assembled directly (the stiffness-proportional damping
+    // force b K v is then (b / cK) (cK K + cM M) v - b (cM / cK) M v). Every evaluation assembles
+    // the tangent: the last one of a step is reused by the first one of the next step, which is
+    // at the same configuration (FeAssembler::assembleImplicit), so a step costs one assembly per
+    // Newton iteration.
     double r0 = -1;
     double lastStep = INFINITY;
     for (int it = 0; it <= m_options.maxIterations; ++it) {
-        // Kinematics from the step increment (free DOFs): Newmark.
-        for (std::size_t d = 0; d < m_model.dofToFree.size(); ++d) {
-            const int f = m_model.dofToFree[d];
-            const auto di = static_cast<Eigen::Index>(d);
-            if (f < 0) {
-                state.v(di) = 0;
-                state.a(di) = 0;
-                continue;
-            }
-            const double D = ws.stepDelta(f);
-            const double an = s0.a(di);
-            const double vn = s0.v(di);
-            const double a1 = (D - dt * vn - dt * dt * (0.5 - b) * an) / (b * dt * dt);
-            state.a(di) = a1;
-            state.v(di) = vn + dt * ((1 - g) * an + g * a1);
-        }
-        opt.tangent = it < m_options.maxIterations || rb != 0;
-        const bool finite = FeAssembler::assemble(m_model, state, ws, opt);
-        // Residual r = (1+al) fext - al fext_n - [M a + gyro + (1+al)(fint + C v) - al (fint_n +
-        // C_n v_n)]
-        if (rb != 0) {
-            FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2); // K v
-            ws.dampNew = rb * ws.work6n2;
+        newmarkKinematics(m_model, c, s0, state, ws.step6n);
+        const bool finite = FeAssembler::assembleImplicit(m_model, state, ws, cK, cM);
+        if (c.rb != 0) {
+            FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2);
+            ws.dampNew = (c.rb / cK) * ws.work6n2;
+            FeAssembler::addMassTimes(m_model, state, state.v, -c.rb * cM / cK, ws.dampNew);
         } else {
             ws.dampNew.setZero();
         }
-        FeAssembler::addMassTimes(m_model, state, state.v, ra, ws.dampNew);
-        ws.work6n = (1 + al) * (ws.fext - ws.fint - ws.dampNew) -
-                    al * (ws.fextPrev - ws.fintPrev - ws.dampPrev);
-        ws.work6n2.setZero();
-        addInertia(m_model, state, ws.work6n2);
-        ws.work6n -= ws.work6n2;
-        FeConfiguration::gatherResidual(m_model, ws.work6n, ws.rhs);
-        const double rn = ws.rhs.norm();
+        const ResidualNorms norms = newmarkResidual(m_model, c, state, ws);
+        const double rn = std::sqrt(norms.r2);
         rep.residual = rn;
-        const double ref = std::max({ws.fext.norm(), ws.fint.norm(), ws.work6n2.norm(), 1e-12});
+        const double ref =
+            std::max({std::sqrt(norms.fext2), std::sqrt(norms.fint2), std::sqrt(norms.inertia2),
+                      1e-12});
         if (!finite || !std::isfinite(rn)) {
             rep.status = FeStatus::Diverged;
             rep.message = "non-finite forces (NaN/Inf) in the implicit step";
@@ -153,54 +261,25 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             }
             break;
         }
-        // Effective tangent cK K + cM M.
-        double* val = ws.K.valuePtr();
-        for (Eigen::Index k = 0; k < ws.K.nonZeros(); ++k) {
-            val[k] *= cK;
-        }
-        FeAssembler::addMassToTangent(m_model, state, cM, ws);
-        if (!ws.blockSolver.factorize(ws.K)) {
+        if (!ws.blockSolver.factorize(bs)) {
             rep.status = FeStatus::SingularTangent;
             rep.message = "singular effective tangent in the implicit step";
             break;
         }
-        ws.delta = ws.rhs;
-        ws.blockSolver.solveInPlace(ws.delta);
-        ws.stepDelta += ws.delta;
-        lastStep = ws.delta.lpNorm<Eigen::Infinity>();
+        ws.delta6n = ws.residual6n;
+        ws.blockSolver.solveInPlace(bs, ws.delta6n);
+        ws.step6n += ws.delta6n;
+        lastStep = maxAbs(ws.delta6n);
         ++rep.iterations;
-        // Configuration from the start of the step plus the total increment.
-        for (std::size_t n = 0; n < state.x.size(); ++n) {
-            Vector3d dx = Vector3d::Zero();
-            Vector3d dth = Vector3d::Zero();
-            bool rot = false;
-            for (int k = 0; k < 6; ++k) {
-                const int f = m_model.dofToFree[6 * n + static_cast<std::size_t>(k)];
-                if (f < 0) {
-                    continue;
-                }
-                if (k < 3) {
-                    dx(k) = ws.stepDelta(f);
-                } else {
-                    dth(k - 3) = ws.stepDelta(f);
-                    rot = true;
-                }
-            }
-            for (int k = 0; k < 3; ++k) {
-                if (m_model.dofToFree[6 * n + static_cast<std::size_t>(k)] >= 0) {
-                    state.u[n](k) = s0.u[n](k) + dx(k);
-                    state.x[n](k) = m_model.X0[n](k) + state.u[n](k);
-                }
-            }
-            if (rot) {
-                state.R[n] = expSo3(dth) * s0.R[n];
-            }
-        }
+        newmarkConfiguration(m_model, s0, state, ws.step6n);
     }
     if (!rep.ok()) {
         state.assign(ws.backup);
         return rep;
     }
+    // The blocks hold the tangent at the final configuration (not factorised): the next step
+    // starts there.
+    FeAssembler::recordImplicitEvaluation(state, ws, cK, cM);
     // Start-of-step quantities for the next step.
     ws.fintPrev = ws.fint;
     ws.fextPrev = ws.fext;

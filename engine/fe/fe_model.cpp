@@ -4,12 +4,15 @@
 #include "engine/fe/fe_state.h"
 #include "engine/fe/fe_workspace.h"
 #include "engine/fe/so3.h"
+#include "engine/fe/sparse_ldlt.h"
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace spine::engine {
@@ -164,6 +167,16 @@ void FeModel::build() {
             const double kGAL2 = b.shearCoefficient * b.G * b.A * fb.section.L0 * fb.section.L0;
             fb.section.phi2 = 12.0 * fb.section.EIy / kGAL2;
             fb.section.phi3 = 12.0 * fb.section.EIz / kGAL2;
+        }
+        fb.stiffness = beamStiffness(fb.section);
+        for (int k = 0; k < 2; ++k) {
+            // A triad that is the node frame to round-off is taken as exactly the node frame (the
+            // assembler then skips the product R Q).
+            if ((fb.Q[k] - Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-14) {
+                fb.Q[k].setIdentity();
+                fb.identityQ[k] = true;
+            }
+            fb.offset[k] = fb.end[k].offset.squaredNorm() > 0;
         }
         beams.push_back(fb);
         if (b.density > 0) {
@@ -379,10 +392,166 @@ void FeModel::build() {
             }
         }
     }
+    buildBlockStructure();
+    fixedDofs.clear();
+    freeMask.assign(static_cast<std::size_t>(ndof), 1.0);
+    for (int d = 0; d < ndof; ++d) {
+        if (dofToFree[static_cast<std::size_t>(d)] < 0) {
+            fixedDofs.push_back(d);
+            freeMask[static_cast<std::size_t>(d)] = 0.0;
+        }
+    }
+    isotropicInertia.assign(nn, -1.0);
+    for (std::size_t n = 0; n < nn; ++n) {
+        const Matrix3d& J = inertiaBody[n];
+        if ((J - J(0, 0) * Matrix3d::Identity()).cwiseAbs().maxCoeff() == 0.0) {
+            isotropicInertia[n] = J(0, 0);
+        }
+    }
+    nonSymmetricTangent = !moments.empty();
+    for (const FeForce& f : forces) {
+        nonSymmetricTangent = nonSymmetricTangent || f.follower;
+    }
     inertiaBodyInv.resize(nn);
     for (std::size_t n = 0; n < nn; ++n) {
         const double d = inertiaBody[n].determinant();
         inertiaBodyInv[n] = d > 0 ? Matrix3d(inertiaBody[n].inverse()) : Matrix3d::Zero();
+    }
+}
+
+void FeModel::buildBlockStructure() {
+    const std::size_t nn = X0.size();
+    FeBlockStructure& bs = blocks;
+    bs = FeBlockStructure();
+    bs.nodes = static_cast<int>(nn);
+    std::vector<char> inSystem(nn, 0);
+    for (std::size_t n = 0; n < nn; ++n) {
+        for (int k = 0; k < 6; ++k) {
+            inSystem[n] = inSystem[n] || !fixed[n][static_cast<std::size_t>(k)];
+        }
+    }
+    // Node graph of the element couplings.
+    std::vector<std::set<int>> adj(nn);
+    auto couple = [&](int a, int b) {
+        if (a != b && inSystem[static_cast<std::size_t>(a)] && inSystem[static_cast<std::size_t>(b)]) {
+            adj[static_cast<std::size_t>(a)].insert(b);
+            adj[static_cast<std::size_t>(b)].insert(a);
+        }
+    };
+    for (const FeBeam& b : beams) {
+        couple(b.end[0].node, b.end[1].node);
+    }
+    for (const FeTruss& t : trusses) {
+        couple(t.end[0].node, t.end[1].node);
+    }
+    // Minimum-degree elimination (exact degrees with fill; ties: lowest node index).
+    std::vector<char> done(nn, 0);
+    std::vector<std::vector<int>> later; // per position: the neighbours at elimination
+    for (std::size_t n = 0; n < nn; ++n) {
+        done[n] = inSystem[n] ? 0 : 1;
+    }
+    for (;;) {
+        std::size_t best = nn;
+        for (std::size_t v = 0; v < nn; ++v) {
+            if (!done[v] && (best == nn || adj[v].size() < adj[best].size())) {
+                best = v;
+            }
+        }
+        if (best == nn) {
+            break;
+        }
+        done[best] = 1;
+        bs.order.push_back(static_cast<int>(best));
+        const std::vector<int> nb(adj[best].begin(), adj[best].end());
+        for (const int a : nb) {
+            auto& sa = adj[static_cast<std::size_t>(a)];
+            sa.erase(static_cast<int>(best));
+            for (const int b : nb) {
+                if (b != a) {
+                    sa.insert(b);
+                }
+            }
+        }
+        later.push_back(nb);
+    }
+    bs.positions = static_cast<int>(bs.order.size());
+    bs.position.assign(nn, -1);
+    for (int p = 0; p < bs.positions; ++p) {
+        bs.position[static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)])] = p;
+    }
+    // Off-diagonal blocks (rows: the later-eliminated node), numbered after the diagonal ones.
+    std::map<std::pair<int, int>, int> blockOf; // (later position, earlier position) -> block
+    int next = bs.positions;
+    bs.nbrStart.assign(1, 0);
+    for (int p = 0; p < bs.positions; ++p) {
+        std::vector<int> nbPos;
+        for (const int a : later[static_cast<std::size_t>(p)]) {
+            nbPos.push_back(bs.position[static_cast<std::size_t>(a)]);
+        }
+        std::sort(nbPos.begin(), nbPos.end());
+        for (const int q : nbPos) {
+            bs.nbrPos.push_back(q);
+            bs.nbrBlock.push_back(next);
+            blockOf[{q, p}] = next++;
+        }
+        bs.nbrStart.push_back(static_cast<int>(bs.nbrPos.size()));
+        bs.maxNeighbours = std::max(bs.maxNeighbours, static_cast<int>(nbPos.size()));
+    }
+    bs.blockCount = next;
+    // Schur-complement updates: eliminating p subtracts L_a V_b^T from block (a, b), a later
+    // than or equal to b.
+    bs.updStart.assign(1, 0);
+    for (int p = 0; p < bs.positions; ++p) {
+        const int s0 = bs.nbrStart[static_cast<std::size_t>(p)];
+        const int cnt = bs.nbrStart[static_cast<std::size_t>(p) + 1] - s0;
+        for (int ka = 0; ka < cnt; ++ka) {
+            for (int kb = 0; kb <= ka; ++kb) {
+                const int a = bs.nbrPos[static_cast<std::size_t>(s0 + ka)];
+                const int b = bs.nbrPos[static_cast<std::size_t>(s0 + kb)];
+                const int target = a == b ? a : blockOf.at({a, b}); // sorted: a > b
+                bs.upd.insert(bs.upd.end(), {ka, kb, target});
+            }
+        }
+        bs.updStart.push_back(static_cast<int>(bs.upd.size()));
+    }
+    auto elementBlocks = [&](int n0, int n1) {
+        FeElementBlocks eb;
+        const int p0 = bs.position[static_cast<std::size_t>(n0)];
+        const int p1 = bs.position[static_cast<std::size_t>(n1)];
+        eb.diag0 = p0;
+        eb.diag1 = p1;
+        if (p0 >= 0 && p1 >= 0 && p0 != p1) {
+            eb.offRowsEnd1 = p1 > p0;
+            eb.off = eb.offRowsEnd1 ? blockOf.at({p1, p0}) : blockOf.at({p0, p1});
+        }
+        return eb;
+    };
+    beamBlocks.clear();
+    for (const FeBeam& b : beams) {
+        beamBlocks.push_back(elementBlocks(b.end[0].node, b.end[1].node));
+    }
+    trussBlocks.clear();
+    for (const FeTruss& t : trusses) {
+        trussBlocks.push_back(elementBlocks(t.end[0].node, t.end[1].node));
+    }
+    // Partially fixed nodes and the blocks to mask.
+    bs.maskStart.assign(1, 0);
+    bs.partialIndex.assign(static_cast<std::size_t>(bs.positions), -1);
+    for (int p = 0; p < bs.positions; ++p) {
+        const auto& fx = fixed[static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)])];
+        if (std::none_of(fx.begin(), fx.end(), [](bool f) { return f; })) {
+            continue;
+        }
+        bs.partialIndex[static_cast<std::size_t>(p)] = static_cast<int>(bs.partialNodes.size());
+        bs.partialNodes.push_back(p);
+        bs.partialFixed.push_back(fx);
+        for (const auto& [key, block] : blockOf) {
+            if (key.first == p || key.second == p) {
+                bs.maskBlock.push_back(block);
+                bs.maskRow.push_back(key.first == p ? 1 : 0);
+            }
+        }
+        bs.maskStart.push_back(static_cast<int>(bs.maskBlock.size()));
     }
 }
 
@@ -467,13 +636,16 @@ void FeModel::checkConstrained() const {
     }
     FeWorkspace ws(*this);
     FeAssembler::Options opt;
+    opt.sparseTangent = true;
     FeAssembler::assemble(*this, state, ws, opt);
     Eigen::VectorXd diag(ws.K.cols());
     for (int j = 0; j < ws.K.cols(); ++j) {
         diag(j) = std::abs(ws.K.coeff(j, j));
     }
-    const bool ok = ws.solver.factorize(ws.K);
-    const Eigen::VectorXd& d = ws.solver.pivots();
+    SparseLdlt solver;
+    solver.analyze(ws.K);
+    const bool ok = solver.factorize(ws.K);
+    const Eigen::VectorXd& d = solver.pivots();
     std::vector<std::string> mech;
     for (Eigen::Index i = 0; i < d.size(); ++i) {
         if (!ok || std::abs(d(i)) <= 1e-13 * diag(i)) {

@@ -33,6 +33,42 @@ struct FeBeam {
     std::array<Eigen::Matrix3d, 2> Q; ///< element reference triad in each end node's frame
     BeamSection section;
     int spec = -1; ///< index into FeModelSpec::beams
+    BeamStiffness stiffness;              ///< the section's local stiffness, precomputed
+    std::array<bool, 2> identityQ{};      ///< Q[k] is the identity (the triad is the node frame)
+    std::array<bool, 2> offset{};         ///< end k is offset from its node
+};
+
+/// Where an element's 6x6 node blocks are in the block tangent (see FeBlockStructure).
+struct FeElementBlocks {
+    int diag0 = -1;          ///< diagonal block of end 0's node, -1 if that node is fully fixed
+    int diag1 = -1;          ///< diagonal block of end 1's node
+    int off = -1;            ///< off-diagonal block of the two nodes, -1 if none
+    bool offRowsEnd1 = true; ///< the off block's rows are end 1's node (else end 0's)
+};
+
+/// The node-block structure of the tangent (one dense 6x6 block per node and per coupled node
+/// pair) and the symbolic analysis of its block LDL^T, done once at compile time: a minimum-degree
+/// elimination order of the node graph (a chain or tree of beams is eliminated leaves-first with
+/// no fill; the ligament trusses only couple vertebra blocks), the off-diagonal blocks including
+/// fill, and the Schur-complement update lists. Fully fixed nodes are not in the system; the fixed
+/// DOFs of partially fixed nodes are masked (identity rows) by the factorisation.
+struct FeBlockStructure {
+    int nodes = 0;       ///< N
+    int positions = 0;   ///< nodes in the system (with a free DOF); diagonal blocks 0..positions-1
+    int blockCount = 0;  ///< diagonal + off-diagonal blocks
+    std::vector<int> order;    ///< elimination position -> node; block p is its diagonal block
+    std::vector<int> position; ///< node -> position (= diagonal block), -1 if fully fixed
+    std::vector<int> nbrStart; ///< per position: range in nbrNode / nbrBlock
+    std::vector<int> nbrPos;   ///< positions of the later-eliminated neighbours
+    std::vector<int> nbrBlock; ///< off-diagonal block (rows: the neighbour, columns: the node)
+    std::vector<int> updStart; ///< per position: range in upd
+    std::vector<int> upd;      ///< triples (ka, kb, target block): target -= L_ka V_kb^T
+    int maxNeighbours = 0;
+    std::vector<int> partialNodes; ///< positions of nodes with some, not all, DOFs fixed
+    std::vector<std::array<bool, 6>> partialFixed; ///< their fixed DOFs
+    std::vector<int> partialIndex; ///< per position: index into partialNodes, -1 if none
+    /// Per partial node: the off-diagonal blocks touching it, with 1 if the node is the row node.
+    std::vector<int> maskStart, maskBlock, maskRow;
 };
 
 struct FeTruss {
@@ -101,11 +137,23 @@ public:
     /// Position of entry (i, j) (DOF numbers) in pattern values, -1 if not stored (fixed or lower).
     int valueIndex(int dofI, int dofJ) const;
 
+    /// The block tangent's structure (the solvers' fast path; `pattern` is the scalar view used
+    /// by the compile-time mechanism check and by tests).
+    FeBlockStructure blocks;
+    std::vector<FeElementBlocks> beamBlocks, trussBlocks;
+    std::vector<int> fixedDofs;            ///< DOF numbers (6 n + k) of the fixed DOFs
+    std::vector<double> freeMask;          ///< 6N: 1 for a free DOF, 0 for a fixed one
+    std::vector<double> isotropicInertia;  ///< per node: j if inertiaBody = j I, else -1
+    /// True if the tangent has non-symmetric terms (the load stiffness of moments and of follower
+    /// forces): the block solver then uses a block LU instead of the block LDL^T.
+    bool nonSymmetricTangent = false;
+
 private:
     FeModelSpec m_spec;
     int m_freeCount = 0;
 
     void build();
+    void buildBlockStructure();
     void checkConstrained() const;
 };
 

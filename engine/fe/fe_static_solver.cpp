@@ -25,10 +25,10 @@ constexpr double kStagnation = 1e-6;
 constexpr double kSlopeRatio = 0.9;
 
 double residualNorm(const FeModel& model, FeWorkspace& ws, double& ref) {
-    ws.work6n = ws.fext - ws.fint;
-    FeConfiguration::gatherResidual(model, ws.work6n, ws.rhs);
+    ws.residual6n = ws.fext - ws.fint;
+    FeConfiguration::maskFixed(model, ws.residual6n);
     ref = std::max({ws.fext.norm(), ws.fint.norm(), 1e-3 * ws.internalForceScale, 1e-12});
-    return ws.rhs.norm();
+    return ws.residual6n.norm();
 }
 
 } // namespace
@@ -77,20 +77,20 @@ FeSolveReport FeStaticSolver::equilibrate(const FeModel& model, FeState& state, 
                           " iterations (residual " + std::to_string(rn) + " N)";
             break;
         }
-        if (!ws.blockSolver.factorize(ws.K)) {
+        if (!ws.blockSolver.factorize(model.blocks)) {
             rep.status = FeStatus::SingularTangent;
             rep.message = "singular tangent stiffness (unstable or under-constrained)";
             break;
         }
-        ws.delta = ws.rhs;
-        ws.blockSolver.solveInPlace(ws.delta);
-        if (!ws.delta.allFinite()) {
+        ws.delta6n = ws.residual6n;
+        ws.blockSolver.solveInPlace(model.blocks, ws.delta6n);
+        if (!ws.delta6n.allFinite()) {
             rep.status = FeStatus::Diverged;
             rep.message = "non-finite Newton increment";
             break;
         }
         ++rep.iterations;
-        lastEnergy = std::abs(ws.delta.dot(ws.rhs));
+        lastEnergy = std::abs(ws.delta6n.dot(ws.residual6n));
         if (energy0 < 0) {
             energy0 = std::max(lastEnergy, 1e-300);
         }
@@ -106,11 +106,12 @@ FeSolveReport FeStaticSolver::equilibrate(const FeModel& model, FeState& state, 
         const int tries = options.lineSearch ? 6 : 1;
         for (int k = 0; k < tries; ++k) {
             state.assign(ws.trial);
-            FeConfiguration::applyIncrement(model, state, ws.delta, alpha);
+            FeConfiguration::applyIncrement6n(model, state, ws.delta6n, alpha);
             const bool ok = FeAssembler::assemble(model, state, ws, noK);
             double refT = 0;
             const double rt = ok ? residualNorm(model, ws, refT) : INFINITY;
-            const double slope = std::isfinite(rt) ? std::abs(ws.delta.dot(ws.rhs)) : INFINITY;
+            const double slope =
+                std::isfinite(rt) ? std::abs(ws.delta6n.dot(ws.residual6n)) : INFINITY;
             if (std::isfinite(slope) && (best < 0 || slope < best)) {
                 best = slope;
                 bestAlpha = alpha;
@@ -128,7 +129,7 @@ FeSolveReport FeStaticSolver::equilibrate(const FeModel& model, FeState& state, 
         }
         if (bestAlpha != alpha) {
             state.assign(ws.trial);
-            FeConfiguration::applyIncrement(model, state, ws.delta, bestAlpha);
+            FeConfiguration::applyIncrement6n(model, state, ws.delta6n, bestAlpha);
         }
     }
     state.assign(ws.backup);

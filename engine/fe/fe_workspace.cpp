@@ -5,9 +5,13 @@ namespace spine::engine {
 FeWorkspace::FeWorkspace(const FeModel& model)
     : K(model.pattern), fint(Eigen::VectorXd::Zero(model.dofCount())),
       fext(Eigen::VectorXd::Zero(model.dofCount())),
+      fintElements(Eigen::VectorXd::Zero(model.dofCount())),
       rhs(Eigen::VectorXd::Zero(model.freeDofCount())),
       delta(Eigen::VectorXd::Zero(model.freeDofCount())),
       stepDelta(Eigen::VectorXd::Zero(model.freeDofCount())),
+      residual6n(Eigen::VectorXd::Zero(model.dofCount())),
+      delta6n(Eigen::VectorXd::Zero(model.dofCount())),
+      step6n(Eigen::VectorXd::Zero(model.dofCount())),
       work6n(Eigen::VectorXd::Zero(model.dofCount())),
       work6n2(Eigen::VectorXd::Zero(model.dofCount())),
       fintPrev(Eigen::VectorXd::Zero(model.dofCount())),
@@ -16,8 +20,12 @@ FeWorkspace::FeWorkspace(const FeModel& model)
       dampNew(Eigen::VectorXd::Zero(model.dofCount())), backup(FeState::initial(model)),
       trial(FeState::initial(model)) {
     K.makeCompressed();
-    solver.analyze(K);
-    blockSolver.analyze(model.nodeCount(), model.dofToFree, K);
+    blockSolver.allocate(model.blocks, model.nonSymmetricTangent);
+    lastEvaluation.u = backup.u;
+    lastEvaluation.x = backup.x;
+    lastEvaluation.R = backup.R;
+    lastEvaluation.springTarget = backup.springTarget;
+    lastEvaluation.springStiffness = backup.springStiffness;
 }
 
 } // namespace spine::engine

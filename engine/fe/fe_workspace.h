@@ -5,7 +5,6 @@
 #include "engine/fe/block_ldlt.h"
 #include "engine/fe/fe_model.h"
 #include "engine/fe/fe_state.h"
-#include "engine/fe/sparse_ldlt.h"
 
 #include <Eigen/Core>
 
@@ -22,14 +21,21 @@ struct FeEnergies {
 struct FeWorkspace {
     explicit FeWorkspace(const FeModel& model);
 
-    FeModel::SparseMatrix K;   ///< tangent (upper, permuted free DOFs)
-    SparseLdlt solver;         ///< scalar sparse LDL^T (pivots for the under-constraint check)
-    BlockLdlt blockSolver;     ///< 6x6-block LDL^T of the same matrix (the solvers' fast path)
+    /// The tangent as 6x6 node blocks (FeModel::blocks), assembled in place, then factorised in
+    /// place by the solvers (the fast path).
+    BlockLdlt blockSolver;
+    /// The tangent as a scalar sparse upper triangle in the permuted free-DOF numbering; filled
+    /// only on request (FeAssembler::Options::sparseTangent; checks and tests).
+    FeModel::SparseMatrix K;
     Eigen::VectorXd fint;      ///< 6N internal forces (elements + springs)
     Eigen::VectorXd fext;      ///< 6N applied loads (scaled by loadScale)
+    Eigen::VectorXd fintElements; ///< 6N: the beams' and trusses' part of fint
     Eigen::VectorXd rhs;       ///< free DOFs
     Eigen::VectorXd delta;     ///< free DOFs
     Eigen::VectorXd stepDelta; ///< free DOFs, increment over a time step
+    Eigen::VectorXd residual6n; ///< 6N residual (fixed DOFs 0), the block solver's right side
+    Eigen::VectorXd delta6n;    ///< 6N Newton correction (fixed DOFs 0)
+    Eigen::VectorXd step6n;     ///< 6N increment over a time step (fixed DOFs 0)
     Eigen::VectorXd work6n;    ///< 6N scratch
     Eigen::VectorXd work6n2;   ///< 6N scratch
     Eigen::VectorXd fintPrev;  ///< 6N, internal forces at the start of the step (dynamics)
@@ -39,6 +45,17 @@ struct FeWorkspace {
     FeState backup;            ///< rollback copy
     FeState trial;             ///< line-search copy
     FeEnergies energies;
+    /// The implicit integrator's last evaluation (FeAssembler::assembleImplicit): configuration,
+    /// tangent factors and load inputs. The next step's first iteration is at the same
+    /// configuration and reuses the element forces and tangent blocks.
+    struct Evaluation {
+        bool valid = false;
+        double cK = 0, cM = 0, loadScale = 0, strain = 0, forceScale = 0;
+        std::vector<Eigen::Vector3d> u, x;
+        std::vector<Eigen::Matrix3d> R;
+        std::vector<Eigen::Vector3d> springTarget;
+        std::vector<double> springStiffness;
+    } lastEvaluation;
     /// N: root sum of squares of the element end forces (a reference for convergence tests when
     /// the loads are internal, e.g. a follower load, and fext and the reactions vanish).
     double internalForceScale = 0;

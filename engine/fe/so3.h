@@ -18,20 +18,30 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 
 /// exp([theta]x): the rotation by |theta| about theta/|theta| (Rodrigues), exact for any angle.
+/// R = I + s [theta]x + c [theta]x^2 = (1 - c a^2) I + s [theta]x + c theta theta^T, with
+/// s = sin(a)/a and c = (1 - cos a)/a^2; below a = 0.01 (the rotation increments of a time step)
+/// s and c are their Taylor series to a^8, exact to round-off (truncation < 1e-22).
 inline Eigen::Matrix3d expSo3(const Eigen::Vector3d& theta) {
     const double a2 = theta.squaredNorm();
-    const Eigen::Matrix3d k = skew(theta);
     double s = 0;
     double c = 0;
-    if (a2 < 1e-12) {
-        s = 1.0 - a2 / 6.0;
-        c = 0.5 - a2 / 24.0;
+    if (a2 < 1e-4) {
+        s = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0 * (1.0 - a2 / 72.0)));
+        c = 0.5 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0 * (1.0 - a2 / 90.0))));
     } else {
         const double a = std::sqrt(a2);
         s = std::sin(a) / a;
         c = (1.0 - std::cos(a)) / a2;
     }
-    return Eigen::Matrix3d::Identity() + s * k + c * k * k;
+    const double x = theta.x();
+    const double y = theta.y();
+    const double z = theta.z();
+    const double d = 1.0 - c * a2;
+    Eigen::Matrix3d r;
+    r << d + c * x * x, c * x * y - s * z, c * x * z + s * y, //
+        c * x * y + s * z, d + c * y * y, c * y * z - s * x,  //
+        c * x * z - s * y, c * y * z + s * x, d + c * z * z;
+    return r;
 }
 
 /// The rotation vector theta with expSo3(theta) == r, |theta| <= pi.

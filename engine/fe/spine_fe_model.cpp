@@ -141,6 +141,19 @@ SpineFeModel buildSpineFeModel(const SpineAnatomy& anatomy, const SpineFeParamet
         const int upNode = m.bodies[static_cast<std::size_t>(fd.upperBody)].node;
         const int loNode = m.bodies[static_cast<std::size_t>(fd.lowerBody)].node;
         const Vector3d anterior = up.X_WV.rotation().col(0);
+        // The disc beams' triad (axis 1 along B->A, axis 2 towards anterior), also the frame of
+        // the internal disc nodes: their element triads are then the node frames (Q = I), which
+        // spares the assembler two rotations per element. (Their inertia is isotropic, so the
+        // choice of node frame changes nothing else.)
+        Eigen::Matrix3d discTriad;
+        {
+            const Vector3d e1 = (pA - pB).normalized();
+            Vector3d e2 = anterior - anterior.dot(e1) * e1;
+            e2 = e2.norm() < 1e-6 ? Vector3d(e1.unitOrthogonal()) : Vector3d(e2.normalized());
+            discTriad.col(0) = e1;
+            discTriad.col(1) = e2;
+            discTriad.col(2) = e1.cross(e2);
+        }
         int prev = upNode;
         Vector3d prevPoint = pB;
         for (int k = 1; k <= nPerDisc; ++k) {
@@ -150,7 +163,7 @@ SpineFeModel buildSpineFeModel(const SpineAnatomy& anatomy, const SpineFeParamet
                 FeNodeSpec n;
                 n.name = d.name + "#" + std::to_string(k);
                 n.position = p;
-                n.orientation = up.X_WV.rotation();
+                n.orientation = discTriad;
                 node = m.spec.addNode(n);
             }
             FeBeamSpec b;

@@ -93,7 +93,58 @@ void row(const std::string& name, const FeModelSpec& spec, double seconds) {
 
 } // namespace
 
+// --profile MODEL STEPS [explicit]: runs STEPS steps of one model (cantilever473, spine28) and
+// nothing else, for valgrind --tool=callgrind (instruction counts per step).
+int profile(const std::string& which, int steps, bool explicitStep) {
+    FeModelSpec spec;
+    if (which == "cantilever473") {
+        spec = cantilever(473);
+    } else {
+        const SpineAnatomy anatomy = buildSpine(defaultSpineSpec());
+        SpineFeOptions o;
+        o.elementsPerDisc = 28;
+        SpineFeModel m = buildSpineFeModel(anatomy, SpineFeParameters::loadDefault(), o);
+        m.fixPelvis();
+        FeForceSpec f;
+        f.at.node = m.nodeOf("T1");
+        f.force = Eigen::Vector3d(40, 0, 0);
+        m.spec.forces.push_back(f);
+        spec = m.spec;
+    }
+    auto model = FeModel::compile(spec);
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 1.0);
+    if (explicitStep) {
+        const double dtc = FeExplicitIntegrator::stableTimeStep(*model, s, ws);
+        FeExplicitIntegrator ex(*model, 0.5 * dtc);
+        ex.initialize(s, ws);
+        for (int i = 0; i < steps; ++i) {
+            ex.step(s, ws);
+        }
+    } else {
+        FeImplicitOptions o;
+        o.dt = 1e-3;
+        o.maxIterations = 1;
+        o.acceptUnconverged = true;
+        FeImplicitIntegrator im(*model, o);
+        im.initialize(s, ws);
+        for (int i = 0; i < steps; ++i) {
+            im.step(s, ws);
+        }
+    }
+    double sum = 0;
+    for (const Eigen::Vector3d& u : s.u) {
+        sum += u.norm();
+    }
+    std::printf("%s: %d %s steps, sum |u| %.12g m\n", which.c_str(), steps,
+                explicitStep ? "explicit" : "implicit", sum);
+    return 0;
+}
+
 int main(int argc, char** argv) {
+    if (argc >= 4 && std::string(argv[1]) == "--profile") {
+        return profile(argv[2], std::stoi(argv[3]), argc >= 5 && std::string(argv[4]) == "explicit");
+    }
     const double seconds = argc > 1 ? std::stod(argv[1]) : 1.0;
     std::printf("| %-34s | %6s | %6s | %12s | %12s | %10s |\n", "model", "nodes", "DOFs",
                 "implicit/s", "explicit/s", "explicit dt");

@@ -317,8 +317,7 @@ TEST(Tangent, ConsistentWithFiniteDifferencesOfForces) {
         FeAssembler::Options opt;
         FeAssembler::assemble(*model, st, ws, opt);
         const int nf = model->freeDofCount();
-        Eigen::MatrixXd K = Eigen::MatrixXd(ws.K);
-        K = K.selfadjointView<Eigen::Upper>();
+        const Eigen::MatrixXd K = FeAssembler::denseTangent(*model, ws);
         Eigen::VectorXd g0(nf);
         ws.work6n = ws.fint - ws.fext;
         FeConfiguration::gatherResidual(*model, ws.work6n, g0);
@@ -356,6 +355,66 @@ TEST(Tangent, ConsistentWithFiniteDifferencesOfForces) {
         EXPECT_LT((sym - K).norm(), 1e-5 * K.norm()) << "kappa " << kappa << "\nK\n"
                                                      << K << "\nFD\n"
                                                      << sym;
+    }
+}
+
+// The chord kernel (the assembler's fast path, 9 chord variables) is the same element as the
+// reference 12x12 evaluation: energy, forces and tangent agree to round-off on random deformed
+// configurations, Euler-Bernoulli and Timoshenko.
+TEST(BeamKernel, ChordKernelMatchesTheReferenceElement) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 50; ++trial) {
+        BeamSection s;
+        s.L0 = 0.01 + 0.1 * std::abs(u(rng));
+        s.EA = 1e3 * (1.5 + u(rng));
+        s.GJ = 0.2 * (1.5 + u(rng));
+        s.EIy = 0.1 * (1.5 + u(rng));
+        s.EIz = 0.3 * (1.5 + u(rng));
+        s.phi2 = trial % 2 ? 5 * std::abs(u(rng)) : 0.0;
+        s.phi3 = trial % 2 ? 50 * std::abs(u(rng)) : 0.0;
+        const Eigen::Vector3d d =
+            s.L0 * (Eigen::Vector3d::UnitX() + 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+        const Eigen::Matrix3d T1 = expSo3(0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+        const Eigen::Matrix3d T2 = expSo3(0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+        Vector12d g;
+        Matrix12d H;
+        BeamStress st;
+        const double E = evaluateBeamChord(s, d, T1, T2, g, &H, &st);
+        BeamChordForce f;
+        BeamChordTangent h;
+        BeamStress sk;
+        const double Ek = evaluateBeamKernel(beamStiffness(s), d, T1.col(1), T1.col(2), T2.col(1),
+                                             T2.col(2), f, &h, &sk);
+        const double scaleG = g.norm();
+        const double scaleH = H.norm();
+        EXPECT_NEAR(Ek, E, 1e-12 * std::abs(E) + 1e-300);
+        EXPECT_LT((g.segment<3>(6) - f.gd).norm(), 1e-12 * scaleG);
+        EXPECT_LT((g.segment<3>(0) + f.gd).norm(), 1e-12 * scaleG);
+        EXPECT_LT((g.segment<3>(3) - f.g1).norm(), 1e-12 * scaleG);
+        EXPECT_LT((g.segment<3>(9) - f.g2).norm(), 1e-12 * scaleG);
+        EXPECT_NEAR(sk.moment3b, st.moment3b, 1e-12 * std::abs(st.moment3b) + 1e-300);
+        // 12x12 from the chord blocks: d = p2 - p1.
+        Matrix12d Hk;
+        const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+        (void)I;
+        Hk.block<3, 3>(0, 0) = h.block(0, 0);
+        Hk.block<3, 3>(6, 6) = h.block(0, 0);
+        Hk.block<3, 3>(0, 6) = -h.block(0, 0);
+        Hk.block<3, 3>(6, 0) = -h.block(0, 0);
+        Hk.block<3, 3>(0, 3) = -h.block(0, 1);
+        Hk.block<3, 3>(6, 3) = h.block(0, 1);
+        Hk.block<3, 3>(0, 9) = -h.block(0, 2);
+        Hk.block<3, 3>(6, 9) = h.block(0, 2);
+        Hk.block<3, 3>(3, 0) = -h.block(0, 1).transpose();
+        Hk.block<3, 3>(3, 6) = h.block(0, 1).transpose();
+        Hk.block<3, 3>(9, 0) = -h.block(0, 2).transpose();
+        Hk.block<3, 3>(9, 6) = h.block(0, 2).transpose();
+        Hk.block<3, 3>(3, 3) = h.block(1, 1);
+        Hk.block<3, 3>(3, 9) = h.block(1, 2);
+        Hk.block<3, 3>(9, 3) = h.block(1, 2).transpose();
+        Hk.block<3, 3>(9, 9) = h.block(2, 2);
+        EXPECT_LT((Hk - H).norm(), 1e-12 * scaleH) << "trial " << trial << "\n" << (Hk - H);
     }
 }
 

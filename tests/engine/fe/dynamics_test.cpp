@@ -141,8 +141,7 @@ TEST(ExplicitNewmark, StableStepEstimateBoundsTheExactCriticalStep) {
     FeState s = FeState::initial(*model, 0.0);
     const double est = FeExplicitIntegrator::stableTimeStep(*model, s, ws);
     const int nf = model->freeDofCount();
-    Eigen::MatrixXd K = Eigen::MatrixXd(ws.K);
-    K = K.selfadjointView<Eigen::Upper>();
+    const Eigen::MatrixXd K = FeAssembler::denseTangent(*model, ws);
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nf, nf);
     for (int f = 0; f < nf; ++f) {
         const int d = model->freeToDof[static_cast<std::size_t>(f)];

@@ -28,28 +28,25 @@ TEST(SpineTangent, ChapterDiscretisationTangentIsConsistent) {
     FeWorkspace ws(*model);
     FeAssembler::Options o;
     FeAssembler::assemble(*model, st, ws, o);
-    ws.work6n = ws.fext - ws.fint;
-    FeConfiguration::gatherResidual(*model, ws.work6n, ws.rhs);
-    ASSERT_TRUE(ws.solver.factorize(ws.K));
-    ws.delta = ws.rhs;
-    ws.solver.solveInPlace(ws.delta);
-    Eigen::VectorXd Kd = ws.K.selfadjointView<Eigen::Upper>() * ws.delta;
-    EXPECT_LT((Kd - ws.rhs).norm(), 1e-3 * ws.rhs.norm()); // condition number ~1e12
+    Eigen::VectorXd r = ws.fext - ws.fint;
+    FeConfiguration::maskFixed(*model, r);
+    ASSERT_TRUE(ws.blockSolver.factorize(model->blocks));
+    Eigen::VectorXd delta = r;
+    ws.blockSolver.solveInPlace(model->blocks, delta);
+    FeAssembler::assemble(*model, st, ws, o); // the factorisation works in place
+    Eigen::VectorXd Kd(r.size());
+    FeAssembler::tangentTimes(*model, ws, delta, Kd);
+    EXPECT_LT((Kd - r).norm(), 1e-3 * r.norm()); // condition number ~1e12
     std::vector<double> errors;
     for (double al : {1e-1, 1e-2, 1e-3}) {
         FeState t = st;
-        FeConfiguration::applyIncrement(*model, t, ws.delta, al);
+        FeConfiguration::applyIncrement6n(*model, t, delta, al);
         FeAssembler::Options nk;
         nk.tangent = false;
         FeAssembler::assemble(*model, t, ws, nk);
-        ws.work6n = ws.fext - ws.fint;
-        Eigen::VectorXd ra(ws.rhs.size());
-        FeConfiguration::gatherResidual(*model, ws.work6n, ra);
-        const Eigen::VectorXd pred = (1 - al) * ws.rhs;
-        int w = 0;
-        (ra - pred).cwiseAbs().maxCoeff(&w);
-        const int dd = model->freeToDof[static_cast<std::size_t>(w)];
-        (void)dd;
+        Eigen::VectorXd ra = ws.fext - ws.fint;
+        FeConfiguration::maskFixed(*model, ra);
+        const Eigen::VectorXd pred = (1 - al) * r;
         errors.push_back((ra - pred).norm());
     }
     // Consistent tangent: the linearisation error is second order in the step.

@@ -719,6 +719,10 @@ Wiederherstellen? (Wiederhergestellte Arbeit öffnet sich als ungespeichert; die
         <source>Force %1 now acts on the surface of %2.</source>
         <translation>Kraft %1 greift jetzt an der Oberfläche von %2 an.</translation>
     </message>
+    <message>
+        <source>Some radiographs of the project could not be loaded (see the Radiographs panel); their marks are kept.</source>
+        <translation>Einige Röntgenbilder des Projekts konnten nicht geladen werden (siehe Bereich „Röntgenbilder“); ihre Markierungen bleiben erhalten.</translation>
+    </message>
 </context>
 <context>
     <name>spine::app::RadiographTools</name>

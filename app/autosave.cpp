@@ -46,7 +46,11 @@ Autosave::Autosave(SpineDocument* document, QObject* parent)
     m_timer->start();
     // A saved (clean) document needs no copy.
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
-        if (clean)
+        if (clean && !m_document->isModified())
+            removeCopy();
+    });
+    connect(m_document, &SpineDocument::titleChanged, this, [this] {
+        if (!m_document->isModified())
             removeCopy();
     });
 }

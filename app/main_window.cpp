@@ -3,6 +3,7 @@
 #include "app/autosave.h"
 #include "app/radiograph_tools.h"
 #include "app/solve_runner.h"
+#include "widgets/radiograph_panel.h"
 
 #include "app/language.h"
 #include "app/spine_document.h"
@@ -26,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTextBrowser>
@@ -73,6 +75,14 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
     createMenus();
     // Radiographs and scanned vertebrae: their dock and File-menu imports.
     m_radiographTools = new RadiographTools(this);
+    // The radiograph study and the side-bending angles are saved with the project (outside the
+    // undo stack: a change marks the project modified).
+    connect(m_radiographTools->panel(), &widgets::RadiographPanel::studyChanged, this,
+            [this] { m_document->setRadiographs(m_radiographTools->panel()->study()); });
+    connect(m_patientPanel, &widgets::PatientPanel::bendingChanged, this,
+            [this] { m_document->setBending(m_patientPanel->bendingCobbs()); });
+    connect(m_document, &SpineDocument::documentReplaced, this, &MainWindow::loadUntrackedState);
+    loadUntrackedState();
 
     m_selectionLabel = new QLabel(this);
     m_selectionLabel->setObjectName(QStringLiteral("selectionLabel"));
@@ -111,6 +121,19 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::loadUntrackedState() {
+    const engine::Project& p = m_document->project();
+    {
+        const QSignalBlocker block(m_patientPanel);
+        m_patientPanel->setBendingCobbs(p.bending);
+    }
+    const QSignalBlocker block(m_radiographTools->panel());
+    if (!m_radiographTools->panel()->setStudy(p.radiographs))
+        statusBar()->showMessage(tr("Some radiographs of the project could not be loaded (see the "
+                                    "Radiographs panel); their marks are kept."),
+                                 10000);
+}
 
 void MainWindow::createDocks() {
     m_tree = new widgets::ModelTree(this);

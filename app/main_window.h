@@ -143,6 +143,8 @@ private:
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void addSnapshotActions(QMenu* edit);
+    /// Puts the project's radiograph study and side-bending angles into their panels.
+    void loadUntrackedState();
     void saveSettings() const;
     void updateSelectionStatus();
     void saveScreenshotInteractively();

@@ -63,7 +63,19 @@ QString SpineDocument::suggestedPath() const {
 }
 
 bool SpineDocument::isModified() const {
-    return !m_undoStack->isClean();
+    return !m_undoStack->isClean() || m_untrackedModified;
+}
+
+void SpineDocument::setRadiographs(const engine::RadiographStudy& study) {
+    m_project.radiographs = study;
+    m_untrackedModified = true;
+    emit titleChanged();
+}
+
+void SpineDocument::setBending(const engine::BendingCobbs& bending) {
+    m_project.bending = bending;
+    m_untrackedModified = true;
+    emit titleChanged();
 }
 
 bool SpineDocument::submitEdit(const QString& text, const engine::SpineSpec& newSpec,
@@ -135,11 +147,13 @@ void SpineDocument::replaceAll(engine::Project project, engine::SpineAnatomy ana
     m_anatomy = std::move(anatomy);
     m_filePath = std::move(filePath);
     m_convertedFrom = std::move(convertedFrom);
+    m_untrackedModified = false;
     m_undoStack->clear();
     m_undoStack->setClean();
     emit specChanged();
     emit casesChanged();
     emit activeCaseChanged(m_project.activeCase);
+    emit documentReplaced();
     emit titleChanged();
 }
 
@@ -232,6 +246,7 @@ bool SpineDocument::saveAs(const QString& path, QString* error) {
         return false;
     m_filePath = QFileInfo(path).absoluteFilePath();
     m_convertedFrom.clear();
+    m_untrackedModified = false;
     m_undoStack->setClean();
     emit titleChanged();
     return true;

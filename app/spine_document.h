@@ -69,6 +69,11 @@ public:
     /// modified state (autosave).
     bool writeCopy(const QString& path, QString* error) const;
 
+    /// The parts of the project that panels keep outside the undo stack (the radiograph study with
+    /// its marks, the side-bending angles): a change marks the document modified.
+    void setRadiographs(const engine::RadiographStudy& study);
+    void setBending(const engine::BendingCobbs& bending);
+
     /// For undo commands: makes `project` (its spine built as `anatomy`) current, without touching
     /// the stack.
     void applyState(const engine::Project& project, const engine::SpineAnatomy& anatomy);
@@ -80,6 +85,9 @@ signals:
     void casesChanged();
     /// Another load case was selected.
     void activeCaseChanged(int index);
+    /// A new, opened or recovered project replaced the document (panels re-read its radiographs
+    /// and side-bending angles).
+    void documentReplaced();
     /// The file path or modified state changed (for the window title).
     void titleChanged();
     /// An edit was refused; `message` says why (translated).
@@ -93,6 +101,7 @@ private:
     engine::SpineAnatomy m_anatomy;
     QString m_filePath;
     QString m_convertedFrom; ///< the older file a converted document was read from
+    bool m_untrackedModified = false; ///< radiographs or bending changed since the last save
     QUndoStack* m_undoStack = nullptr;
 };
 

@@ -202,6 +202,21 @@ std::string projectToJson(const Project& project) {
                            {"file", r.file.generic_string()}});
     }
     j["offline_results"] = results;
+    if (!project.radiographs.empty()) {
+        j["radiographs"] = OJson::parse(radiographStudyToJson(project.radiographs));
+    }
+    OJson bending = OJson::object();
+    const auto putBending = [&](const char* key, const std::optional<double>& v) {
+        if (v) {
+            bending[key] = *v;
+        }
+    };
+    putBending("proximal_thoracic", project.bending.proximalThoracic);
+    putBending("main_thoracic", project.bending.mainThoracic);
+    putBending("thoracolumbar_lumbar", project.bending.thoracolumbarLumbar);
+    if (!bending.empty()) {
+        j["side_bending_cobb_rad"] = bending;
+    }
     return j.dump(2) + "\n";
 }
 
@@ -268,7 +283,7 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
     }
     r.allowKeys(j, "",
                 {"format", "version", "spine", "cases", "active_case", "snapshots", "sessions",
-                 "offline_results"});
+                 "offline_results", "radiographs", "side_bending_cobb_rad"});
     const SpineSpec base = templateSpec(origin);
     Project p;
     if (!j.contains("spine")) {
@@ -337,6 +352,36 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
             o.file = r.requiredString(a[i], "file", f);
             p.offlineResults.push_back(std::move(o));
         }
+    }
+    if (j.contains("radiographs")) {
+        try {
+            p.radiographs =
+                radiographStudyFromJson(j["radiographs"].dump(), origin + ": radiographs");
+        } catch (const StudyFileError& e) {
+            throw ProjectFileError(e.what());
+        }
+    }
+    if (j.contains("side_bending_cobb_rad")) {
+        const Json& b = j["side_bending_cobb_rad"];
+        r.allowKeys(b, "side_bending_cobb_rad",
+                    {"proximal_thoracic", "main_thoracic", "thoracolumbar_lumbar"});
+        const auto getBending = [&](const char* key, std::optional<double>& v) {
+            if (!b.contains(key)) {
+                return;
+            }
+            const std::string f = std::string("side_bending_cobb_rad.") + key;
+            if (!b[key].is_number()) {
+                r.fail(f, "expected a number (radians)");
+            }
+            const double x = b[key].get<double>();
+            if (!std::isfinite(x) || x < 0 || x > 3.2) {
+                r.fail(f, "expected an angle between 0 and pi radians");
+            }
+            v = x;
+        };
+        getBending("proximal_thoracic", p.bending.proximalThoracic);
+        getBending("main_thoracic", p.bending.mainThoracic);
+        getBending("thoracolumbar_lumbar", p.bending.thoracolumbarLumbar);
     }
     in.fileVersion = version;
     return p;

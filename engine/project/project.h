@@ -9,8 +9,10 @@
 // naming the file and the field; the file on disk is never touched by a failed load.
 #pragma once
 
+#include "engine/anatomy/measures.h"
 #include "engine/anatomy/spine_spec.h"
 #include "engine/fe/spine_case.h"
+#include "engine/io/radiograph_study.h"
 
 #include <filesystem>
 #include <optional>
@@ -60,6 +62,11 @@ struct Project {
     std::vector<ProjectSnapshot> snapshots;
     std::vector<RecordedSession> sessions;
     std::vector<OfflineResultRef> offlineResults;
+    /// The patient's AP and lateral radiographs with their calibration and marks (image paths as
+    /// the user chose them).
+    RadiographStudy radiographs;
+    /// Side-bending Cobb angles (rad) for the Lenke classification, when measured.
+    BendingCobbs bending;
 };
 
 /// How a document was read.

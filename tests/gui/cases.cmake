@@ -7,7 +7,7 @@ foreach(_case
         shippedCasesAndPresets underConstrainedCaseIsExplainedNotSolved buildSolveUndoSaveReopen
         solveCanBeCancelled olderSpineFileIsConverted brokenFilesRefusedAndUntouched
         autosaveAndRecovery draggingAForceIsOneUndoStep snapshotsRestoreTheSpine
-        pickedSurfacePointSetsTheForcePoint)
+        pickedSurfacePointSetsTheForcePoint sideBendingIsSavedWithTheProject)
     add_test(NAME gui.cases.${_case}
         COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_cases_tests> ${_case})
     set_tests_properties(gui.cases.${_case} PROPERTIES TIMEOUT 300 LABELS gui

@@ -11,6 +11,7 @@
 #include "engine/project/project.h"
 #include "widgets/case_panel.h"
 #include "widgets/gl_check.h"
+#include "widgets/patient_panel.h"
 #include "widgets/results_panel.h"
 #include "widgets/results_table_model.h"
 #include "widgets/spine_view.h"
@@ -19,6 +20,7 @@
 #include <QAbstractSpinBox>
 #include <QApplication>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
 #include <QListWidget>
@@ -84,6 +86,7 @@ private slots:
     void draggingAForceIsOneUndoStep();
     void snapshotsRestoreTheSpine();
     void pickedSurfacePointSetsTheForcePoint();
+    void sideBendingIsSavedWithTheProject();
 
 private:
     CasePanel* panel() const { return m_window->casePanel(); }
@@ -530,6 +533,29 @@ void CasesGuiTest::pickedSurfacePointSetsTheForcePoint() {
     QTest::mouseClick(pick, Qt::LeftButton);
     QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(5, view->height() / 2));
     QCOMPARE(undo->count(), steps + 1);
+}
+
+void CasesGuiTest::sideBendingIsSavedWithTheProject() {
+    using spine::widgets::PatientPanel;
+    QDoubleSpinBox* spin =
+        m_window->patientPanel()->bendingSpin(PatientPanel::BendingCurve::MainThoracic);
+    QVERIFY(!doc()->isModified());
+    spin->setValue(30.0);
+    QVERIFY(doc()->isModified());
+    QVERIFY(m_window->isWindowModified());
+    QVERIFY(doc()->project().bending.mainThoracic.has_value());
+    const QString path = m_tmp.filePath(QStringLiteral("bending.spinelab"));
+    QVERIFY(m_window->saveFileAs(path));
+    QVERIFY(!doc()->isModified());
+    MainWindow reopened(*m_spine);
+    QVERIFY(reopened.openFile(path));
+    QVERIFY(!reopened.document()->isModified());
+    QVERIFY(std::abs(reopened.patientPanel()
+                         ->bendingSpin(PatientPanel::BendingCurve::MainThoracic)
+                         ->value() -
+                     30.0) < 1e-9);
+    QCOMPARE(reopened.document()->project().bending.mainThoracic,
+             doc()->project().bending.mainThoracic);
 }
 
 int main(int argc, char** argv) {

@@ -309,3 +309,53 @@ TEST(Project, PathsNamesAndTimes) {
 
 } // namespace
 } // namespace spine::engine
+
+namespace spine::engine {
+namespace {
+
+TEST(ProjectRadiographs, StudyAndSideBendingRoundTripExactly) {
+    Project p = defaultProject();
+    p.radiographs.coronal.path = "/data/patient 7/ap.dcm";
+    p.radiographs.coronal.width = 2048;
+    p.radiographs.coronal.height = 4096;
+    p.radiographs.coronal.pixelSpacingX = 0.000143;
+    p.radiographs.coronal.pixelSpacingY = 0.000143;
+    CalibrationMarker marker;
+    marker.p0 = Eigen::Vector2d(100.25, 200.5);
+    marker.p1 = Eigen::Vector2d(800.125, 200.75);
+    marker.length = 0.1;
+    p.radiographs.sagittal.path = "lateral.png";
+    p.radiographs.sagittal.width = 1024;
+    p.radiographs.sagittal.height = 2048;
+    p.radiographs.sagittal.marker = marker;
+    p.radiographs.topRowHeight = 0.8123456789;
+    p.bending.mainThoracic = 0.3141592653589793 / 3.0;
+    p.bending.thoracolumbarLumbar = 0.2617993877991494;
+    const std::string text = projectToJson(p);
+    const Project back = projectFromJson(text, "study.spinelab", {});
+    EXPECT_EQ(projectToJson(back), text);
+    EXPECT_EQ(back.radiographs.coronal.path, p.radiographs.coronal.path);
+    EXPECT_EQ(back.radiographs.coronal.pixelSpacingX, p.radiographs.coronal.pixelSpacingX);
+    ASSERT_TRUE(back.radiographs.sagittal.marker.has_value());
+    EXPECT_EQ(back.radiographs.sagittal.marker->p1, marker.p1);
+    EXPECT_EQ(back.radiographs.topRowHeight, p.radiographs.topRowHeight);
+    EXPECT_FALSE(back.bending.proximalThoracic.has_value());
+    EXPECT_EQ(back.bending.mainThoracic, p.bending.mainThoracic);
+    EXPECT_EQ(back.bending.thoracolumbarLumbar, p.bending.thoracolumbarLumbar);
+
+    // A wrong value is refused naming the field.
+    std::string bad = text;
+    const auto at = bad.find("\"main_thoracic\"");
+    ASSERT_NE(at, std::string::npos);
+    bad.replace(at, std::string("\"main_thoracic\"").size(), "\"main_thoracic\": \"steep\", \"x\"");
+    try {
+        projectFromJson(bad, "study.spinelab", {});
+        FAIL() << "accepted a text bending angle";
+    } catch (const ProjectFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("side_bending_cobb_rad"), std::string::npos)
+            << e.what();
+    }
+}
+
+} // namespace
+} // namespace spine::engine

@@ -1,5 +1,6 @@
 #include "engine/fe/beam_element.h"
 
+#include "engine/fe/beam_kernel.h"
 #include "engine/fe/fe_simd.h"
 #include "engine/fe/so3.h"
 
@@ -184,157 +185,50 @@ BeamStiffness beamStiffness(const BeamSection& s) {
 }
 
 SPINE_FE_HOT
-double evaluateBeamKernel(const BeamStiffness& kRef, const Eigen::Vector3d& dRef,
-                          const Eigen::Vector3d& t12Ref, const Eigen::Vector3d& t13Ref,
-                          const Eigen::Vector3d& t22Ref, const Eigen::Vector3d& t23Ref,
+double evaluateBeamKernel(const BeamStiffness& k, const Eigen::Vector3d& d,
+                          const Eigen::Vector3d& t12, const Eigen::Vector3d& t13,
+                          const Eigen::Vector3d& t22, const Eigen::Vector3d& t23,
                           BeamChordForce& f, BeamChordTangent* H, BeamStress* stress) {
-    using Eigen::Matrix3d;
-    using Eigen::Vector3d;
-    // Local copies: the outputs cannot alias the inputs, so everything stays in registers.
-    const BeamStiffness k = kRef;
-    const Vector3d d = dRef;
-    const Vector3d t12 = t12Ref;
-    const Vector3d t13 = t13Ref;
-    const Vector3d t22 = t22Ref;
-    const Vector3d t23 = t23Ref;
-    const double l = d.norm();
-    const double il = 1.0 / l;
-    const Vector3d e = d * il;
-    const double e12 = e.dot(t12);
-    const double e13 = e.dot(t13);
-    const double e22 = e.dot(t22);
-    const double e23 = e.dot(t23);
-    const double a1322 = t13.dot(t22);
-    const double a1223 = t12.dot(t23);
-    // Measures m0..m5 and generalised stresses (see evaluateBeamChord).
-    const double m0 = l - k.L0;
-    const double m1 = 0.5 * (a1322 - a1223);
-    const double m2 = e13;
-    const double m3 = e23;
-    const double m4 = -e12;
-    const double m5 = -e22;
-    const double s0 = k.axial * m0;
-    const double s1 = k.torsion * m1;
-    const double s2 = k.y11 * m2 + k.y12 * m3;
-    const double s3 = k.y12 * m2 + k.y11 * m3;
-    const double s4 = k.z11 * m4 + k.z12 * m5;
-    const double s5 = k.z12 * m4 + k.z11 * m5;
-    const double energy = 0.5 * (m0 * s0 + m1 * s1 + m2 * s2 + m3 * s3 + m4 * s4 + m5 * s5);
+    kernel::BeamIn<double> in;
+    in.L0 = k.L0;
+    in.axial = k.axial;
+    in.torsion = k.torsion;
+    in.y11 = k.y11;
+    in.y12 = k.y12;
+    in.z11 = k.z11;
+    in.z12 = k.z12;
+    auto v3 = [](const Eigen::Vector3d& x) { return kernel::Vec3<double>{x(0), x(1), x(2)}; };
+    in.d = v3(d);
+    in.t12 = v3(t12);
+    in.t13 = v3(t13);
+    in.t22 = v3(t22);
+    in.t23 = v3(t23);
+    kernel::BeamOut<double> out;
+    if (H != nullptr) {
+        kernel::beam<double, true>(in, out);
+        for (int q = 0; q < 9; ++q) {
+            for (int b = 0; b < 3; ++b) {
+                for (int r = 0; r < 3; ++r) {
+                    H->c[q][b][r] = out.H[q][3 * b + r];
+                }
+                H->c[q][b][3] = out.H[q][3 * b + 2];
+            }
+        }
+    } else {
+        kernel::beam<double, false>(in, out);
+    }
+    f.gd = Eigen::Vector3d(out.gd.x, out.gd.y, out.gd.z);
+    f.g1 = Eigen::Vector3d(out.g1.x, out.g1.y, out.g1.z);
+    f.g2 = Eigen::Vector3d(out.g2.x, out.g2.y, out.g2.z);
     if (stress != nullptr) {
-        stress->axial = s0;
-        stress->torsion = s1;
-        stress->moment2a = s2;
-        stress->moment2b = s3;
-        stress->moment3a = s4;
-        stress->moment3b = s5;
+        stress->axial = out.s[0];
+        stress->torsion = out.s[1];
+        stress->moment2a = out.s[2];
+        stress->moment2b = out.s[3];
+        stress->moment3a = out.s[4];
+        stress->moment3b = out.s[5];
     }
-    // Bending: the four chord-triad measures enter through the stress-weighted triad vectors
-    // v1 (end 1) and v2 (end 2): gradients and geometric terms are linear in sigma_k t_k.
-    const Vector3d v1 = s2 * t13 - s4 * t12;
-    const Vector3d v2 = s3 * t23 - s5 * t22;
-    const Vector3d v = v1 + v2;
-    const double ev = e.dot(v);
-    const Vector3d pv = v - ev * e; // P v
-    const Vector3d c = 0.5 * (t13.cross(t22) - t12.cross(t23)); // torsion measure gradient (end 1)
-    f.gd = s0 * e + il * pv;
-    f.g1 = s1 * c + v1.cross(e);
-    f.g2 = v2.cross(e) - s1 * c;
-    if (H == nullptr) {
-        return energy;
-    }
-    // The tangent, column by column, as padded 3-blocks (V4 with a zero last lane). Measure
-    // gradients: chord rows a_k = +-P t / l, spin rows w_k = +-t x e.
-    using simd::V4;
-    // The last lane is a don't-care (never read back; {x, y, z, z} packs without a zeroing
-    // move, which valgrind 3.19 cannot decode).
-    auto pack = [](const Vector3d& x) { return V4{x(0), x(1), x(2), x(2)}; };
-    const Vector3d a2 = il * (t13 - e13 * e);
-    const Vector3d a3 = il * (t23 - e23 * e);
-    const Vector3d a4 = il * (e12 * e - t12);
-    const Vector3d a5 = il * (e22 * e - t22);
-    const Vector3d w2 = t13.cross(e);
-    const Vector3d w4 = e.cross(t12);
-    const Vector3d w3 = t23.cross(e);
-    const Vector3d w5 = e.cross(t22);
-    // Chord rows of the G C columns: c2 = y11 a2 + y12 a3, c3 = y12 a2 + y11 a3 (bending about
-    // axis 2), c4, c5 alike (axis 3).
-    const Vector3d c2v = k.y11 * a2 + k.y12 * a3;
-    const Vector3d c3v = k.y12 * a2 + k.y11 * a3;
-    const Vector3d c4v = k.z11 * a4 + k.z12 * a5;
-    const Vector3d c5v = k.z12 * a4 + k.z11 * a5;
-    const V4 E = pack(e);
-    const V4 Cv = pack(c);
-    const V4 C2d = pack(c2v);
-    const V4 C3d = pack(c3v);
-    const V4 C4d = pack(c4v);
-    const V4 C5d = pack(c5v);
-    const V4 W2 = pack(w2);
-    const V4 W3 = pack(w3);
-    const V4 W4 = pack(w4);
-    const V4 W5 = pack(w5);
-    const V4 PV = pack(pv);
-    const V4 V1 = pack(v1);
-    const V4 V2v = pack(v2);
-    const V4 T12 = pack(t12);
-    const V4 T13 = pack(t13);
-    const V4 T22 = pack(t22);
-    const V4 T23 = pack(t23);
-    const Vector3d u1 = e.cross(v1);
-    const Vector3d u2 = e.cross(v2);
-    const V4 U1 = pack(u1);
-    const V4 U2 = pack(u2);
-    const double gP = (s0 - il * ev) * il; // dd: gP P - (1/l^2) (e pv^T + pv e^T)
-    const double il2 = il * il;
-    const double h = 0.5 * s1;
-    const double ev1 = e.dot(v1);
-    const double ev2 = e.dot(v2);
-    const double diagT = h * (a1223 - a1322);
-    const double kt = k.torsion;
-    const V4 unit[3] = {V4{1, 0, 0, 0}, V4{0, 1, 0, 0}, V4{0, 0, 1, 0}};
-    // [v]x columns: v x e_j.
-    const V4 S1[3] = {pack(v1.cross(Vector3d::UnitX())), pack(v1.cross(Vector3d::UnitY())),
-                      pack(v1.cross(Vector3d::UnitZ()))};
-    const V4 S2[3] = {pack(v2.cross(Vector3d::UnitX())), pack(v2.cross(Vector3d::UnitY())),
-                      pack(v2.cross(Vector3d::UnitZ()))};
-    double (*out)[3][4] = H->c;
-#pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j) {
-        const double ej = e(j);
-        // Column d_j: dd(:, j) = sum_k a_k(j) c_k + ka e_j e + gP P(:, j) - (pv_j e + e_j pv)/l^2,
-        // (d1^T)(:, j) = c2_j w2 + c4_j w4 + (1/l) ([v1]x(:, j)... transposed) ..., (d2^T)(:, j).
-        const V4 cd = (k.axial * ej - gP * ej - il2 * pv(j)) * E + a2(j) * C2d + a3(j) * C3d +
-                      a4(j) * C4d + a5(j) * C5d + gP * unit[j] - (il2 * ej) * PV;
-        const V4 c1 = c2v(j) * W2 + c4v(j) * W4 + il * S1[j] + (il * ej) * U1;
-        const V4 c2 = c3v(j) * W3 + c5v(j) * W5 + il * S2[j] + (il * ej) * U2;
-        simd::store4(out[j][0], cd);
-        simd::store4(out[j][1], c1);
-        simd::store4(out[j][2], c2);
-        // Torsion geometric pieces.
-        const V4 X = t22(j) * T13 - t23(j) * T12;
-        const V4 Y = t13(j) * T22 - t12(j) * T23;
-        const V4 tsym = (0.5 * h) * (X + Y);
-        const double ktc = kt * c(j);
-        // Column th1_j: G entries c_j (torsion), w2_j, w4_j.
-        const V4 e0 = w2(j) * C2d + w4(j) * C4d - il * S1[j] + (il * u1(j)) * E;
-        const V4 e1 = ktc * Cv + (k.y11 * w2(j)) * W2 + (k.z11 * w4(j)) * W4 + (0.5 * v1(j)) * E +
-                      (0.5 * ej) * V1 + (diagT - ev1) * unit[j] + tsym;
-        const V4 e2 = (k.y12 * w2(j)) * W3 + (k.z12 * w4(j)) * W5 - ktc * Cv - diagT * unit[j] -
-                      h * X;
-        simd::store4(out[3 + j][0], e0);
-        simd::store4(out[3 + j][1], e1);
-        simd::store4(out[3 + j][2], e2);
-        // Column th2_j: G entries -c_j, w3_j, w5_j.
-        const V4 f0 = w3(j) * C3d + w5(j) * C5d - il * S2[j] + (il * u2(j)) * E;
-        const V4 f1 = (k.y12 * w3(j)) * W2 + (k.z12 * w5(j)) * W4 - ktc * Cv - diagT * unit[j] -
-                      h * Y;
-        const V4 f2 = ktc * Cv + (k.y11 * w3(j)) * W3 + (k.z11 * w5(j)) * W5 + (0.5 * v2(j)) * E +
-                      (0.5 * ej) * V2v + (diagT - ev2) * unit[j] + tsym;
-        simd::store4(out[6 + j][0], f0);
-        simd::store4(out[6 + j][1], f1);
-        simd::store4(out[6 + j][2], f2);
-    }
-    (void)il2;
-    return energy;
+    return out.energy;
 }
 
 } // namespace spine::engine

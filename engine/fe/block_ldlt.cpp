@@ -70,6 +70,7 @@ using simd::load2;
 using simd::load4;
 using simd::store2;
 using simd::store4;
+using simd::D4;
 using simd::V2;
 using simd::V4;
 
@@ -196,17 +197,41 @@ SPINE_FE_INLINE void subVu(const double* __restrict V, const double* __restrict 
     store2(xa + 4, al);
 }
 
-// t += V^T x (6x6 column-major V).
+// t += V^T x (6x6 column-major V): six dot products of the columns with x, summed pairwise in
+// vector registers.
 SPINE_FE_INLINE void addVtx(const double* __restrict V, const double* __restrict xa,
                             double* __restrict t) {
     const V4 xh = load4(xa);
     const V2 xl = load2(xa + 4);
+    D4 p[6];
+    V2 q[6];
 #pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        const V4 ph = xh * load4(V + 6 * j);
-        const V2 pl = xl * load2(V + 6 * j + 4);
-        t[j] += (ph[0] + ph[1]) + (ph[2] + ph[3]) + (pl[0] + pl[1]);
+        p[j] = xh * load4(V + 6 * j);
+        q[j] = xl * load2(V + 6 * j + 4);
     }
+    typedef long long V4i __attribute__((vector_size(32)));
+    typedef long long V2i __attribute__((vector_size(16)));
+    // Columns 0-3: {p0 p1 p2 p3} lane sums; columns 4-5 below.
+    const D4 h01 = __builtin_shuffle(p[0], p[1], V4i{0, 4, 2, 6}) +
+                   __builtin_shuffle(p[0], p[1], V4i{1, 5, 3, 7});
+    const D4 h23 = __builtin_shuffle(p[2], p[3], V4i{0, 4, 2, 6}) +
+                   __builtin_shuffle(p[2], p[3], V4i{1, 5, 3, 7});
+    const D4 h45 = __builtin_shuffle(p[4], p[5], V4i{0, 4, 2, 6}) +
+                   __builtin_shuffle(p[4], p[5], V4i{1, 5, 3, 7});
+    const D4 s03 = __builtin_shuffle(h01, h23, V4i{0, 1, 4, 5}) +
+                   __builtin_shuffle(h01, h23, V4i{2, 3, 6, 7});
+    const V2 q01 = __builtin_shuffle(q[0], q[1], V2i{0, 2}) + __builtin_shuffle(q[0], q[1], V2i{1, 3});
+    const V2 q23 = __builtin_shuffle(q[2], q[3], V2i{0, 2}) + __builtin_shuffle(q[2], q[3], V2i{1, 3});
+    const V2 q45 = __builtin_shuffle(q[4], q[5], V2i{0, 2}) + __builtin_shuffle(q[4], q[5], V2i{1, 3});
+    const D4 q03 = {q01[0], q01[1], q23[0], q23[1]};
+    const D4 t03 = s03 + q03;
+    t[0] += t03[0];
+    t[1] += t03[1];
+    t[2] += t03[2];
+    t[3] += t03[3];
+    t[4] += (h45[0] + h45[2]) + q45[0];
+    t[5] += (h45[1] + h45[3]) + q45[1];
 }
 
 // Backward step at one node: x_i <- L^-T (x_i - D^-1 t).

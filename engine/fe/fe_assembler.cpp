@@ -1,12 +1,14 @@
 #include "engine/fe/fe_assembler.h"
 
 #include "engine/fe/beam_element.h"
+#include "engine/fe/beam_kernel.h"
 #include "engine/fe/fe_simd.h"
 #include "engine/fe/so3.h"
 #include "engine/fe/truss_element.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace spine::engine {
 namespace {
@@ -138,6 +140,7 @@ using simd::load4;
 using simd::store2;
 using simd::store4;
 using simd::V2;
+using simd::D4;
 using simd::V4;
 
 // col[0..5] += [a0 a1 a2 b0 b1 b2] (two padded 3-blocks into one 6-row column).
@@ -225,11 +228,146 @@ void copyDoubles(double* dst, const double* src, std::size_t n) {
 
 // True if every entry is finite (x * 0 is NaN for NaN and +-Inf).
 SPINE_FE_HOT bool allFiniteDoubles(const double* __restrict x, std::size_t n) {
-    double acc = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        acc += x[i] * 0.0;
+    simd::D4 acc = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        acc += simd::load4(x + i) * 0.0;
     }
-    return acc == 0.0;
+    double a = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (; i < n; ++i) {
+        a += x[i] * 0.0;
+    }
+    return a == 0.0;
+}
+
+// Equal configurations (bitwise, as doubles).
+bool sameDoubles(const double* a, const double* b, std::size_t n) {
+    return std::memcmp(a, b, n * sizeof(double)) == 0;
+}
+
+// 4x4 transpose: lanes of (x0, x1, x2, x3) become the rows.
+SPINE_FE_INLINE void transpose4(V4& x0, V4& x1, V4& x2, V4& x3) {
+#if defined(__clang__)
+    const V4 t0 = __builtin_shufflevector(x0, x1, 0, 4, 2, 6);
+    const V4 t1 = __builtin_shufflevector(x0, x1, 1, 5, 3, 7);
+    const V4 t2 = __builtin_shufflevector(x2, x3, 0, 4, 2, 6);
+    const V4 t3 = __builtin_shufflevector(x2, x3, 1, 5, 3, 7);
+    x0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    x1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    x2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    x3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+#else
+    typedef long long V4i __attribute__((vector_size(32)));
+    const V4 t0 = __builtin_shuffle(x0, x1, V4i{0, 4, 2, 6});
+    const V4 t1 = __builtin_shuffle(x0, x1, V4i{1, 5, 3, 7});
+    const V4 t2 = __builtin_shuffle(x2, x3, V4i{0, 4, 2, 6});
+    const V4 t3 = __builtin_shuffle(x2, x3, V4i{1, 5, 3, 7});
+    x0 = __builtin_shuffle(t0, t2, V4i{0, 1, 4, 5});
+    x1 = __builtin_shuffle(t1, t3, V4i{0, 1, 4, 5});
+    x2 = __builtin_shuffle(t0, t2, V4i{2, 3, 6, 7});
+    x3 = __builtin_shuffle(t1, t3, V4i{2, 3, 6, 7});
+#endif
+}
+
+// Four beams without offsets: the chord kernel on vector lanes (beam_kernel.h), then per beam the
+// forces and the scatter of its tangent.
+SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& state,
+                                       const FeBeamBatch& batch, bool tangent, double cK,
+                                       double* fint, double& strain, double& forceScale2,
+                                       BlockLdlt& K) {
+    using kernel::Vec3;
+    alignas(32) double g[15][4]; // d, t12, t13, t22, t23 by component, lane = beam
+    for (int l = 0; l < 4; ++l) {
+        const FeBeam& b = model.beams[static_cast<std::size_t>(batch.beam[static_cast<std::size_t>(l)])];
+        const auto n0 = static_cast<std::size_t>(b.end[0].node);
+        const auto n1 = static_cast<std::size_t>(b.end[1].node);
+        const Matrix3d& R0 = state.R[n0];
+        const Matrix3d& R1 = state.R[n1];
+        const Vector3d d = b.nodeChord0 + (state.u[n1] - state.u[n0]);
+        Vector3d t[4];
+        if (b.identityQ[0]) {
+            t[0] = R0.col(1);
+            t[1] = R0.col(2);
+        } else {
+            t[0].noalias() = R0 * b.Q[0].col(1);
+            t[1].noalias() = R0 * b.Q[0].col(2);
+        }
+        if (b.identityQ[1]) {
+            t[2] = R1.col(1);
+            t[3] = R1.col(2);
+        } else {
+            t[2].noalias() = R1 * b.Q[1].col(1);
+            t[3].noalias() = R1 * b.Q[1].col(2);
+        }
+        for (int k = 0; k < 3; ++k) {
+            g[k][l] = d(k);
+            for (int m = 0; m < 4; ++m) {
+                g[3 + 3 * m + k][l] = t[m](k);
+            }
+        }
+    }
+    auto vec = [&](int row) {
+        return Vec3<D4>{load4(g[row]), load4(g[row + 1]), load4(g[row + 2])};
+    };
+    kernel::BeamIn<D4> in;
+    in.L0 = load4(batch.stiffness[0].data());
+    in.axial = load4(batch.stiffness[1].data());
+    in.torsion = load4(batch.stiffness[2].data());
+    in.y11 = load4(batch.stiffness[3].data());
+    in.y12 = load4(batch.stiffness[4].data());
+    in.z11 = load4(batch.stiffness[5].data());
+    in.z12 = load4(batch.stiffness[6].data());
+    in.d = vec(0);
+    in.t12 = vec(3);
+    in.t13 = vec(6);
+    in.t22 = vec(9);
+    in.t23 = vec(12);
+    kernel::BeamOut<D4> out;
+    if (tangent) {
+        kernel::beam<D4, true>(in, out);
+    } else {
+        kernel::beam<D4, false>(in, out);
+    }
+    alignas(32) BeamChordTangent H[4];
+    if (tangent) {
+        for (int q = 0; q < 9; ++q) {
+            for (int bl = 0; bl < 3; ++bl) {
+                V4 x0 = out.H[q][3 * bl];
+                V4 x1 = out.H[q][3 * bl + 1];
+                V4 x2 = out.H[q][3 * bl + 2];
+                V4 x3 = x2;
+                transpose4(x0, x1, x2, x3);
+                store4(H[0].c[q][bl], x0);
+                store4(H[1].c[q][bl], x1);
+                store4(H[2].c[q][bl], x2);
+                store4(H[3].c[q][bl], x3);
+            }
+        }
+    }
+    for (int l = 0; l < batch.count; ++l) {
+        const int e = batch.beam[static_cast<std::size_t>(l)];
+        const FeBeam& b = model.beams[static_cast<std::size_t>(e)];
+        strain += out.energy[l];
+        const double gd[3] = {out.gd.x[l], out.gd.y[l], out.gd.z[l]};
+        forceScale2 += gd[0] * gd[0] + gd[1] * gd[1] + gd[2] * gd[2];
+        double* f0 = fint + 6 * b.end[0].node;
+        double* f1 = fint + 6 * b.end[1].node;
+        f0[0] -= gd[0];
+        f0[1] -= gd[1];
+        f0[2] -= gd[2];
+        f0[3] += out.g1.x[l];
+        f0[4] += out.g1.y[l];
+        f0[5] += out.g1.z[l];
+        f1[0] += gd[0];
+        f1[1] += gd[1];
+        f1[2] += gd[2];
+        f1[3] += out.g2.x[l];
+        f1[4] += out.g2.y[l];
+        f1[5] += out.g2.z[l];
+        if (tangent) {
+            scatterChord(H[l], model.beamBlocks[static_cast<std::size_t>(e)], cK, K);
+        }
+    }
 }
 
 // The beams and trusses: ws.fintElements, ws.energies.strain, ws.internalForceScale and, if
@@ -251,8 +389,13 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
     NodeBlocks nb;
     BeamChordTangent* Hp = tangent ? &H : nullptr;
 
-    // Beams.
-    for (std::size_t e = 0; e < model.beams.size(); ++e) {
+    // Beams without offsets, four at a time (one per vector lane).
+    for (const FeBeamBatch& batch : model.beamBatches) {
+        assembleBeamBatch(model, state, batch, tangent, cK, fint, strain, forceScale2, K);
+    }
+    // Beams with offset ends, one by one.
+    for (const int ei : model.offsetBeams) {
+        const auto e = static_cast<std::size_t>(ei);
         const FeBeam& b = model.beams[e];
         const auto n0 = static_cast<std::size_t>(b.end[0].node);
         const auto n1 = static_cast<std::size_t>(b.end[1].node);
@@ -485,10 +628,11 @@ bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspa
 bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
                                    double cK, double cM) {
     FeWorkspace::Evaluation& ev = ws.lastEvaluation;
-    bool reuse = ev.valid && ev.cK == cK && ev.cM == cM;
-    for (std::size_t n = 0; reuse && n < state.x.size(); ++n) {
-        reuse = state.u[n] == ev.u[n] && state.x[n] == ev.x[n] && state.R[n] == ev.R[n];
-    }
+    const std::size_t nn = state.x.size();
+    const bool reuse = ev.valid && ev.cK == cK && ev.cM == cM &&
+                       sameDoubles(state.u.front().data(), ev.u.front().data(), 3 * nn) &&
+                       sameDoubles(state.x.front().data(), ev.x.front().data(), 3 * nn) &&
+                       sameDoubles(state.R.front().data(), ev.R.front().data(), 9 * nn);
     ev.valid = false;
     if (reuse) {
         // The blocks hold the last evaluation's tangent (elements, mass, old load terms).
@@ -509,9 +653,10 @@ bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, F
 void FeAssembler::recordImplicitEvaluation(const FeState& state, FeWorkspace& ws, double cK,
                                            double cM) {
     FeWorkspace::Evaluation& ev = ws.lastEvaluation;
-    std::copy(state.u.begin(), state.u.end(), ev.u.begin());
-    std::copy(state.x.begin(), state.x.end(), ev.x.begin());
-    std::copy(state.R.begin(), state.R.end(), ev.R.begin());
+    const std::size_t nn = state.x.size();
+    simd::copy(ev.u.front().data(), state.u.front().data(), 3 * nn);
+    simd::copy(ev.x.front().data(), state.x.front().data(), 3 * nn);
+    simd::copy(ev.R.front().data(), state.R.front().data(), 9 * nn);
     std::copy(state.springTarget.begin(), state.springTarget.end(), ev.springTarget.begin());
     std::copy(state.springStiffness.begin(), state.springStiffness.end(),
               ev.springStiffness.begin());

@@ -126,31 +126,48 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
             damp[i + 3 + k] += c.ra * Jv(k);
         }
     }
-    // Residual and norms (vectorised over the 6N entries).
-    const double* __restrict mask = model.freeMask.data();
-    const double* __restrict fext = ws.fext.data();
-    const double* __restrict fint = ws.fint.data();
-    const double* __restrict fextP = ws.fextPrev.data();
-    const double* __restrict fintP = ws.fintPrev.data();
-    const double* __restrict dampP = ws.dampPrev.data();
-    double* __restrict r = ws.residual6n.data();
+    // Residual and norms, four entries at a time (6N is a multiple of 4 or of 2: a 2-wide tail).
+    const double* mask = model.freeMask.data();
+    const double* fext = ws.fext.data();
+    const double* fint = ws.fint.data();
+    const double* fextP = ws.fextPrev.data();
+    const double* fintP = ws.fintPrev.data();
+    const double* dampP = ws.dampPrev.data();
+    double* r = ws.residual6n.data();
     const double al1 = 1 + c.al;
     const double al = c.al;
-    double r2 = 0, fe2 = 0, fi2 = 0, in2 = 0;
-    for (std::size_t q = 0; q < 6 * nn; ++q) {
+    using simd::load2;
+    using simd::load4;
+    simd::D4 r2 = {0, 0, 0, 0}, fe2 = r2, fi2 = r2, in2 = r2;
+    const std::size_t nq = 6 * nn;
+    std::size_t q = 0;
+    for (; q + 4 <= nq; q += 4) {
+        const simd::D4 fe = load4(fext + q);
+        const simd::D4 fi = load4(fint + q);
+        const simd::D4 in = load4(inertia + q);
+        const simd::D4 rq =
+            load4(mask + q) * (al1 * (fe - fi - load4(damp + q)) - in -
+                               al * (load4(fextP + q) - load4(fintP + q) - load4(dampP + q)));
+        simd::store4(r + q, rq);
+        r2 += rq * rq;
+        fe2 += fe * fe;
+        fi2 += fi * fi;
+        in2 += in * in;
+    }
+    ResidualNorms out;
+    out.r2 = (r2[0] + r2[1]) + (r2[2] + r2[3]);
+    out.fext2 = (fe2[0] + fe2[1]) + (fe2[2] + fe2[3]);
+    out.fint2 = (fi2[0] + fi2[1]) + (fi2[2] + fi2[3]);
+    out.inertia2 = (in2[0] + in2[1]) + (in2[2] + in2[3]);
+    for (; q < nq; ++q) {
         const double rq = mask[q] * (al1 * (fext[q] - fint[q] - damp[q]) - inertia[q] -
                                      al * (fextP[q] - fintP[q] - dampP[q]));
         r[q] = rq;
-        r2 += rq * rq;
-        fe2 += fext[q] * fext[q];
-        fi2 += fint[q] * fint[q];
-        in2 += inertia[q] * inertia[q];
+        out.r2 += rq * rq;
+        out.fext2 += fext[q] * fext[q];
+        out.fint2 += fint[q] * fint[q];
+        out.inertia2 += inertia[q] * inertia[q];
     }
-    ResidualNorms out;
-    out.r2 = r2;
-    out.fext2 = fe2;
-    out.fint2 = fi2;
-    out.inertia2 = in2;
     return out;
 }
 
@@ -181,12 +198,20 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
 }
 
 SPINE_FE_HOT double maxAbs(const Eigen::VectorXd& v) {
-    double m = 0;
     const double* p = v.data();
-    for (Eigen::Index i = 0; i < v.size(); ++i) {
-        m = std::max(m, std::abs(p[i]));
+    const auto n = static_cast<std::size_t>(v.size());
+    simd::D4 m = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const simd::D4 x = simd::load4(p + i);
+        const simd::D4 ax = x < 0 ? -x : x;
+        m = m > ax ? m : ax;
     }
-    return m;
+    double out = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+    for (; i < n; ++i) {
+        out = std::max(out, std::abs(p[i]));
+    }
+    return out;
 }
 
 } // namespace
@@ -209,7 +234,7 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
 
     ws.backup.assign(state);
     const FeState& s0 = ws.backup;
-    ws.step6n.setZero();
+    simd::zero(ws.step6n.data(), static_cast<std::size_t>(ws.step6n.size()));
     state.time = s0.time + c.dt;
     FeConfiguration::imposeConstraints(m_model, state);
 
@@ -228,7 +253,7 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             ws.dampNew = (c.rb / cK) * ws.work6n2;
             FeAssembler::addMassTimes(m_model, state, state.v, -c.rb * cM / cK, ws.dampNew);
         } else {
-            ws.dampNew.setZero();
+            simd::zero(ws.dampNew.data(), static_cast<std::size_t>(ws.dampNew.size()));
         }
         const ResidualNorms norms = newmarkResidual(m_model, c, state, ws);
         const double rn = std::sqrt(norms.r2);

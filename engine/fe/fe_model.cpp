@@ -393,6 +393,31 @@ void FeModel::build() {
         }
     }
     buildBlockStructure();
+    beamBatches.clear();
+    offsetBeams.clear();
+    for (std::size_t e = 0; e < beams.size(); ++e) {
+        const FeBeam& b = beams[e];
+        if (b.offset[0] || b.offset[1]) {
+            offsetBeams.push_back(static_cast<int>(e));
+            continue;
+        }
+        if (beamBatches.empty() || beamBatches.back().count == 4) {
+            beamBatches.emplace_back();
+        }
+        FeBeamBatch& batch = beamBatches.back();
+        batch.beam[static_cast<std::size_t>(batch.count++)] = static_cast<int>(e);
+    }
+    for (FeBeamBatch& batch : beamBatches) {
+        for (int l = 0; l < 4; ++l) {
+            const int e = batch.beam[static_cast<std::size_t>(std::min(l, batch.count - 1))];
+            batch.beam[static_cast<std::size_t>(l)] = e;
+            const BeamStiffness& k = beams[static_cast<std::size_t>(e)].stiffness;
+            const double v[7] = {k.L0, k.axial, k.torsion, k.y11, k.y12, k.z11, k.z12};
+            for (int q = 0; q < 7; ++q) {
+                batch.stiffness[static_cast<std::size_t>(q)][static_cast<std::size_t>(l)] = v[q];
+            }
+        }
+    }
     fixedDofs.clear();
     freeMask.assign(static_cast<std::size_t>(ndof), 1.0);
     for (int d = 0; d < ndof; ++d) {

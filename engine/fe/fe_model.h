@@ -38,6 +38,14 @@ struct FeBeam {
     std::array<bool, 2> offset{};         ///< end k is offset from its node
 };
 
+/// Four beams without end offsets evaluated together by the assembler (one per vector lane), with
+/// their local stiffness in lane order (BeamStiffness fields L0, axial, torsion, y11, y12, z11, z12).
+struct FeBeamBatch {
+    std::array<int, 4> beam{}; ///< beam indices (lanes >= count repeat the last one)
+    int count = 0;
+    std::array<std::array<double, 4>, 7> stiffness{};
+};
+
 /// Where an element's 6x6 node blocks are in the block tangent (see FeBlockStructure).
 struct FeElementBlocks {
     int diag0 = -1;          ///< diagonal block of end 0's node, -1 if that node is fully fixed
@@ -141,6 +149,8 @@ public:
     /// by the compile-time mechanism check and by tests).
     FeBlockStructure blocks;
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
+    std::vector<FeBeamBatch> beamBatches; ///< the beams without offsets, four at a time
+    std::vector<int> offsetBeams;         ///< the others (evaluated one by one)
     std::vector<int> fixedDofs;            ///< DOF numbers (6 n + k) of the fixed DOFs
     std::vector<double> freeMask;          ///< 6N: 1 for a free DOF, 0 for a fixed one
     std::vector<double> isotropicInertia;  ///< per node: j if inertiaBody = j I, else -1

@@ -34,6 +34,9 @@
 namespace spine::engine::simd {
 typedef double V4 __attribute__((vector_size(32), aligned(8)));
 typedef double V2 __attribute__((vector_size(16), aligned(8)));
+/// The same 4-wide vector with its natural alignment (a value type: template argument, struct
+/// member); loads and stores go through V4.
+typedef double D4 __attribute__((vector_size(32)));
 
 SPINE_FE_INLINE V4 load4(const double* p) {
     return *reinterpret_cast<const V4*>(p);

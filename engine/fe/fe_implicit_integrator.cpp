@@ -197,18 +197,22 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
     }
 }
 
-SPINE_FE_HOT double maxAbs(const Eigen::VectorXd& v) {
-    const double* p = v.data();
-    const auto n = static_cast<std::size_t>(v.size());
+// step += delta; returns max |delta|.
+SPINE_FE_HOT double accumulate(Eigen::VectorXd& step, const Eigen::VectorXd& delta) {
+    const double* __restrict p = delta.data();
+    double* __restrict q = step.data();
+    const auto n = static_cast<std::size_t>(delta.size());
     simd::D4 m = {0, 0, 0, 0};
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         const simd::D4 x = simd::load4(p + i);
+        simd::store4(q + i, simd::load4(q + i) + x);
         const simd::D4 ax = x < 0 ? -x : x;
         m = m > ax ? m : ax;
     }
     double out = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
     for (; i < n; ++i) {
+        q[i] += p[i];
         out = std::max(out, std::abs(p[i]));
     }
     return out;
@@ -231,6 +235,7 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     const double cK = (1 + c.al) * (1 + c.rb * c.g / (c.b * c.dt));
     const double cM = 1 / (c.b * c.dt * c.dt) + (1 + c.al) * c.ra * c.g / (c.b * c.dt);
     const FeBlockStructure& bs = m_model.blocks;
+    const auto n6 = static_cast<std::size_t>(m_model.dofCount());
 
     ws.backup.assign(state);
     const FeState& s0 = ws.backup;
@@ -291,10 +296,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             rep.message = "singular effective tangent in the implicit step";
             break;
         }
-        ws.delta6n = ws.residual6n;
+        simd::copy(ws.delta6n.data(), ws.residual6n.data(), n6);
         ws.blockSolver.solveInPlace(bs, ws.delta6n);
-        ws.step6n += ws.delta6n;
-        lastStep = maxAbs(ws.delta6n);
+        lastStep = accumulate(ws.step6n, ws.delta6n);
         ++rep.iterations;
         newmarkConfiguration(m_model, s0, state, ws.step6n);
     }
@@ -306,9 +310,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     // starts there.
     FeAssembler::recordImplicitEvaluation(state, ws, cK, cM);
     // Start-of-step quantities for the next step.
-    ws.fintPrev = ws.fint;
-    ws.fextPrev = ws.fext;
-    ws.dampPrev = ws.dampNew;
+    simd::copy(ws.fintPrev.data(), ws.fint.data(), n6);
+    simd::copy(ws.fextPrev.data(), ws.fext.data(), n6);
+    simd::copy(ws.dampPrev.data(), ws.dampNew.data(), n6);
     return rep;
 }
 

@@ -1,5 +1,7 @@
 #include "engine/fe/fe_state.h"
 
+#include "engine/fe/fe_simd.h"
+
 #include <algorithm>
 
 namespace spine::engine {
@@ -20,11 +22,14 @@ FeState FeState::initial(const FeModel& model, double loadScale) {
 }
 
 void FeState::assign(const FeState& other) {
-    std::copy(other.x.begin(), other.x.end(), x.begin());
-    std::copy(other.u.begin(), other.u.end(), u.begin());
-    std::copy(other.R.begin(), other.R.end(), R.begin());
-    v = other.v;
-    a = other.a;
+    const std::size_t n = x.size();
+    if (n > 0) { // vector copies (no rep-string memcpy)
+        simd::copy(x.front().data(), other.x.front().data(), 3 * n);
+        simd::copy(u.front().data(), other.u.front().data(), 3 * n);
+        simd::copy(R.front().data(), other.R.front().data(), 9 * n);
+    }
+    simd::copy(v.data(), other.v.data(), static_cast<std::size_t>(v.size()));
+    simd::copy(a.data(), other.a.data(), static_cast<std::size_t>(a.size()));
     time = other.time;
     loadScale = other.loadScale;
     std::copy(other.springTarget.begin(), other.springTarget.end(), springTarget.begin());

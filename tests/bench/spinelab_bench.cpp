@@ -4,6 +4,8 @@
 // the spine models built from the default template.
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/fe/fe_assembler.h"
+#include "engine/fe/fe_configuration.h"
 #include "engine/fe/fe_explicit_integrator.h"
 #include "engine/fe/fe_implicit_integrator.h"
 #include "engine/fe/fe_model.h"
@@ -141,7 +143,55 @@ int profile(const std::string& which, int steps, bool explicitStep) {
     return 0;
 }
 
+// --phases MODEL: the cost of the parts of one implicit step (assembly with tangent, block
+// factorisation, solve), each repeated on the same data.
+int phases(const std::string& which) {
+    FeModelSpec spec;
+    if (which == "cantilever473") {
+        spec = cantilever(473);
+    } else {
+        const SpineAnatomy anatomy = buildSpine(defaultSpineSpec());
+        SpineFeOptions o;
+        o.elementsPerDisc = 28;
+        SpineFeModel m = buildSpineFeModel(anatomy, SpineFeParameters::loadDefault(), o);
+        m.fixPelvis();
+        FeForceSpec f;
+        f.at.node = m.nodeOf("T1");
+        f.force = Eigen::Vector3d(40, 0, 0);
+        m.spec.forces.push_back(f);
+        spec = m.spec;
+    }
+    auto model = FeModel::compile(spec);
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 1.0);
+    FeAssembler::Options opt;
+    opt.massFactor = 4e6;
+    const double ta = stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, opt); }, 0.5);
+    ws.residual6n = ws.fext - ws.fint;
+    const double tf = stepsPerSecond(
+        [&] {
+            FeAssembler::assemble(*model, s, ws, opt);
+            ws.blockSolver.factorize(model->blocks);
+        },
+        0.5);
+    ws.delta6n = ws.residual6n;
+    FeConfiguration::maskFixed(*model, ws.delta6n);
+    const double ts = stepsPerSecond(
+        [&] {
+            ws.delta6n = ws.residual6n;
+            FeConfiguration::maskFixed(*model, ws.delta6n);
+            ws.blockSolver.solveInPlace(model->blocks, ws.delta6n);
+        },
+        0.5);
+    std::printf("%s: assembly %.1f us, factorisation %.1f us, solve %.1f us\n", which.c_str(),
+                1e6 / ta, 1e6 / tf - 1e6 / ta, 1e6 / ts);
+    return 0;
+}
+
 int main(int argc, char** argv) {
+    if (argc >= 3 && std::string(argv[1]) == "--phases") {
+        return phases(argv[2]);
+    }
     if (argc >= 4 && std::string(argv[1]) == "--profile") {
         return profile(argv[2], std::stoi(argv[3]), argc >= 5 && std::string(argv[4]) == "explicit");
     }

@@ -507,10 +507,13 @@ void SpineView::setSpine(const engine::SpineAnatomy& spine, bool keepCamera) {
     clearScene();
     m_spine = spine;
     vtkRenderer* ren = renderer();
+    // Only the levels and discs whose inputs changed are re-meshed (an edit of one level re-meshes
+    // that level and its discs).
+    const engine::SpineMeshes& meshes = m_meshCache.update(m_spine);
 
     for (std::size_t i = 0; i < m_spine.vertebrae.size(); ++i) {
         const engine::Vertebra& v = m_spine.vertebrae[i];
-        auto actor = makeActor(toPolyData(engine::levelMesh(v)));
+        auto actor = makeActor(toPolyData(*meshes.levels[i]));
         actor->SetUserMatrix(toVtkMatrix(v.X_WV));
         ren->AddActor(actor);
         m_picker->AddPickList(actor);
@@ -559,7 +562,7 @@ void SpineView::setSpine(const engine::SpineAnatomy& spine, bool keepCamera) {
     }
     for (std::size_t i = 0; i < m_spine.discs.size(); ++i) {
         const engine::Disc& d = m_spine.discs[i];
-        const engine::TriMesh mesh = engine::discMesh(m_spine, d);
+        const engine::TriMesh& mesh = *meshes.discs[i];
         auto actor = makeActor(toPolyData(mesh));
         actor->GetProperty()->SetSpecular(0.35);
         actor->GetProperty()->SetOpacity(1.0);

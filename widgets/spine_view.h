@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
+#include "engine/geometry/spine_mesh_cache.h"
 #include "widgets/vtk_view_widget.h"
 
 #include <QColor>
@@ -226,6 +227,7 @@ private:
     static void onRenderStart(vtkObject*, unsigned long, void* clientData, void*);
 
     engine::SpineAnatomy m_spine;
+    engine::SpineMeshCache m_meshCache;
     std::vector<vtkSmartPointer<vtkActor>> m_levelActors;
     std::vector<vtkSmartPointer<vtkActor>> m_discActors;
     std::vector<vtkSmartPointer<vtkActor>> m_landmarkActors;

@@ -4,6 +4,7 @@ add_executable(spine_fe_tests
     beam_analytic_test.cpp
     case_test.cpp
     dynamics_test.cpp
+    follower_load_test.cpp
     model_test.cpp
     spine_model_test.cpp
 )

@@ -516,7 +516,7 @@ bool LoadTableModel::setData(const QModelIndex& index, const QVariant& value, in
                 l.vector.setZero();
             }
             l.kind = kind;
-            text = tr("Change %1 to a %2").arg(what, s.toLower());
+            text = tr("Change %1 to a %2").arg(what, s);
             break;
         }
         case Level:

@@ -231,10 +231,18 @@ TEST(SpineModel, SegmentalFlexionExtensionAndLateralBendingWithinPublishedRanges
     checkRangeOfMotion(false);
 }
 
-// Known discrepancy (reported in docs/fe.md): with the intact-segment torsional stiffness of
-// Moroney 1988 the cervical axial rotation under 1.5 N m is 2.6 deg, below Panjabi 2001 / Ito at
-// C4-C5.
-TEST(SpineModel, DISABLED_SegmentalAxialRotationWithinPublishedRanges) {
+// Axial rotation. This test was disabled while the cervical discs carried Moroney's (1988)
+// intact-segment stiffness (1.16 N m/deg): the model reproduced it exactly (GJ = K_t h: 2.59 deg
+// at +-1.5 N m at every cervical level, ligaments contributing nothing in axial rotation), below
+// both published C4-C5 ranges (Panjabi 6.8 +- 1.3, Ito 11.5 +- 3.8 deg). That value is disc +
+// posterior arches + ligaments, while the model's disc beams are the disc alone (the posterior
+// ligaments are explicit trusses): a parameter error. The discs now carry Moroney's disc-segment
+// values (posterior elements removed, 0.42 N m/deg in axial rotation), as AnyBody's AMMR does
+// when the cervical ligaments are modelled; 7.1 deg at C4-C5. Remaining mismatch: the model has
+// one stiffness for C2-C3..C6-C7 while Panjabi's axial rotation varies by level (3.3 .. 6.8 deg),
+// so C2-C3, C5-C6 and C6-C7 lie above Panjabi's mean + 2 SD (inside Ito's ranges); facet contact,
+// which stiffens axial rotation, is not modelled (docs/fe.md).
+TEST(SpineModel, SegmentalAxialRotationWithinPublishedRanges) {
     checkRangeOfMotion(true);
 }
 

@@ -58,20 +58,39 @@ SPINE_FE_INLINE void chordBlocks(const BeamChordTangent& H, ChordBlocks& b) {
     b.t22 = H.block(2, 2);
 }
 
-SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, const Vector3d& rho1,
-                  bool off0, bool off1, const Vector3d& gd, NodeBlocks& nb) {
-    nb.x1x1 = H.dd;
-    if (!off0 && !off1) {
-        nb.x1t1 = -H.d1;
-        nb.t1t1 = H.t11;
-        nb.x2t2 = H.d2;
-        nb.t2t2 = H.t22;
-        nb.x2t1 = H.d1;
-        nb.t2x1 = -H.d2.transpose();
-        nb.t2t1 = H.t12.transpose();
-        return;
+// C += s * op(A) B (3x3; op: A or A^T), unrolled (no out-of-line Eigen product kernels).
+template <bool TransposeA>
+SPINE_FE_INLINE void gemm3(Matrix3d& C, double s, const Matrix3d& A, const Matrix3d& B) {
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) {
+            double v = 0;
+#pragma GCC unroll 3
+            for (int k = 0; k < 3; ++k) {
+                v += (TransposeA ? A(k, i) : A(i, k)) * B(k, j);
+            }
+            C(i, j) += s * v;
+        }
     }
-    // X1 = Hdd S1 + Hd1, X2 = Hd2 - Hdd S2.
+}
+
+// C += 0.5 (f r^T + r f^T) - (f.r) I: the geometric term of a force f at a rotating offset r.
+SPINE_FE_INLINE void addOffsetGeometric(Matrix3d& C, const Vector3d& f, const Vector3d& r) {
+    const double fr = f.dot(r);
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) {
+            C(i, j) += 0.5 * (f(i) * r(j) + r(i) * f(j)) - (i == j ? fr : 0.0);
+        }
+    }
+}
+
+SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, const Vector3d& rho1,
+                                  bool off0, bool off1, const Vector3d& gd, NodeBlocks& nb) {
+    nb.x1x1 = H.dd;
+    // X1 = Hdd S1 + Hd1, X2 = Hd2 - Hdd S2 (S = [rho]x).
     Matrix3d X1 = H.d1;
     Matrix3d X2 = H.d2;
     nb.t1t1 = H.t11;
@@ -79,24 +98,21 @@ SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, co
     nb.t2t1 = H.t12.transpose();
     if (off0) {
         const Matrix3d S1 = skew(rho0);
-        X1.noalias() += H.dd * S1;
+        gemm3<false>(X1, 1.0, H.dd, S1);
         // t1t1 = S1^T X1 + Hd1^T S1 + H11 + geometric term of the rotating offset (point force
         // -gd on end 0).
-        nb.t1t1.noalias() -= S1 * X1;
-        nb.t1t1.noalias() += H.d1.transpose() * S1;
-        const Vector3d f = -gd;
-        nb.t1t1 += 0.5 * (f * rho0.transpose() + rho0 * f.transpose()) -
-                   f.dot(rho0) * Matrix3d::Identity();
-        nb.t2t1.noalias() += H.d2.transpose() * S1;
+        gemm3<false>(nb.t1t1, -1.0, S1, X1);
+        gemm3<true>(nb.t1t1, 1.0, H.d1, S1);
+        addOffsetGeometric(nb.t1t1, -gd, rho0);
+        gemm3<true>(nb.t2t1, 1.0, H.d2, S1);
     }
     if (off1) {
         const Matrix3d S2 = skew(rho1);
-        X2.noalias() -= H.dd * S2;
-        nb.t2t2.noalias() += S2 * X2;
-        nb.t2t2.noalias() -= H.d2.transpose() * S2;
-        nb.t2t2 += 0.5 * (gd * rho1.transpose() + rho1 * gd.transpose()) -
-                   gd.dot(rho1) * Matrix3d::Identity();
-        nb.t2t1.noalias() += S2 * X1;
+        gemm3<false>(X2, -1.0, H.dd, S2);
+        gemm3<false>(nb.t2t2, 1.0, S2, X2);
+        gemm3<true>(nb.t2t2, -1.0, H.d2, S2);
+        addOffsetGeometric(nb.t2t2, gd, rho1);
+        gemm3<false>(nb.t2t1, 1.0, S2, X1);
     }
     nb.x1t1 = -X1;
     nb.x2t2 = X2;
@@ -647,7 +663,9 @@ bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, F
     assembleLoadForces(model, state, ws);
     addLoadTangent(model, state.x, state.R, state.loadScale, state.springTarget,
                    state.springStiffness, cK, ws.blockSolver);
-    return finiteForces(ws);
+    // No separate finiteness pass: every entry of fint and fext enters the integrator's residual
+    // (the fixed ones times 0, and 0 * NaN = 0 * Inf = NaN), whose norm it checks.
+    return true;
 }
 
 void FeAssembler::recordImplicitEvaluation(const FeState& state, FeWorkspace& ws, double cK,

@@ -29,7 +29,8 @@ struct FeAssembler {
     /// that the element forces and tangent of the last recorded evaluation are reused when the
     /// configuration and cK, cM are unchanged (a time step starts where the previous one ended);
     /// the spring and load terms are always redone. Invalidates the record (the factorisation
-    /// that follows works in place).
+    /// that follows works in place). Returns true: non-finite forces show in the residual the
+    /// caller forms from every entry of fint and fext (FeImplicitIntegrator checks its norm).
     static bool assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
                                  double cK, double cM);
     /// Records the evaluation just made by assembleImplicit (its blocks are not factorised) for

@@ -171,6 +171,17 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
     return out;
 }
 
+// r = A B (3x3), unrolled.
+SPINE_FE_INLINE void mul3(const Matrix3d& A, const Matrix3d& B, Matrix3d& r) {
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) {
+            r(i, j) = A(i, 0) * B(0, j) + A(i, 1) * B(1, j) + A(i, 2) * B(2, j);
+        }
+    }
+}
+
 // Configuration = start of the step + the step increment D (fixed components untouched).
 SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, FeState& state,
                                        const Eigen::VectorXd& D) {
@@ -181,7 +192,7 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
         if (bs.partialIndex[static_cast<std::size_t>(p)] < 0) {
             state.u[n] = s0.u[n] + D.segment<3>(i);
             state.x[n] = model.X0[n] + state.u[n];
-            state.R[n] = expSo3(D.segment<3>(i + 3)) * s0.R[n];
+            mul3(expSo3(D.segment<3>(i + 3)), s0.R[n], state.R[n]);
             continue;
         }
         const auto& fx = model.fixed[n];
@@ -192,7 +203,7 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
             }
         }
         if (!(fx[3] && fx[4] && fx[5])) {
-            state.R[n] = expSo3(D.segment<3>(i + 3)) * s0.R[n];
+            mul3(expSo3(D.segment<3>(i + 3)), s0.R[n], state.R[n]);
         }
     }
 }

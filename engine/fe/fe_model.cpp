@@ -469,15 +469,18 @@ void FeModel::buildBlockStructure() {
     for (const FeTruss& t : trusses) {
         couple(t.end[0].node, t.end[1].node);
     }
-    // Minimum-degree elimination (exact degrees with fill; ties: lowest node index).
+    // Minimum-degree elimination (exact degrees with fill; ties: the highest node index, so that
+    // the chains of beam nodes inside the discs go before the vertebrae they join, and the chains
+    // are independent of each other).
+    const std::vector<std::set<int>> graph = adj;
     std::vector<char> done(nn, 0);
-    std::vector<std::vector<int>> later; // per position: the neighbours at elimination
     for (std::size_t n = 0; n < nn; ++n) {
         done[n] = inSystem[n] ? 0 : 1;
     }
+    std::vector<int> mdOrder;
     for (;;) {
         std::size_t best = nn;
-        for (std::size_t v = 0; v < nn; ++v) {
+        for (std::size_t v = nn; v-- > 0;) {
             if (!done[v] && (best == nn || adj[v].size() < adj[best].size())) {
                 best = v;
             }
@@ -486,11 +489,70 @@ void FeModel::buildBlockStructure() {
             break;
         }
         done[best] = 1;
-        bs.order.push_back(static_cast<int>(best));
+        mdOrder.push_back(static_cast<int>(best));
         const std::vector<int> nb(adj[best].begin(), adj[best].end());
         for (const int a : nb) {
             auto& sa = adj[static_cast<std::size_t>(a)];
             sa.erase(static_cast<int>(best));
+            for (const int b : nb) {
+                if (b != a) {
+                    sa.insert(b);
+                }
+            }
+        }
+    }
+    // An equivalent order (same fill): the nodes sorted by their level in the elimination tree
+    // (leaves 0, a parent above all its children), ties by the minimum-degree position. Nodes of
+    // one level are independent, so consecutive eliminations (and solve steps) of independent
+    // chains interleave and the CPU overlaps their dependency chains.
+    {
+        std::vector<int> mdPos(nn, -1);
+        for (std::size_t p = 0; p < mdOrder.size(); ++p) {
+            mdPos[static_cast<std::size_t>(mdOrder[p])] = static_cast<int>(p);
+        }
+        std::vector<std::set<int>> g = graph;
+        std::vector<int> level(nn, 0);
+        for (const int v : mdOrder) {
+            const auto& nb = g[static_cast<std::size_t>(v)];
+            // Parent: the first-eliminated later neighbour.
+            int parent = -1;
+            for (const int a : nb) {
+                if (mdPos[static_cast<std::size_t>(a)] > mdPos[static_cast<std::size_t>(v)] &&
+                    (parent < 0 ||
+                     mdPos[static_cast<std::size_t>(a)] < mdPos[static_cast<std::size_t>(parent)])) {
+                    parent = a;
+                }
+            }
+            const std::vector<int> nbv(nb.begin(), nb.end());
+            for (const int a : nbv) {
+                auto& sa = g[static_cast<std::size_t>(a)];
+                sa.erase(v);
+                for (const int b2 : nbv) {
+                    if (b2 != a) {
+                        sa.insert(b2);
+                    }
+                }
+            }
+            if (parent >= 0) {
+                level[static_cast<std::size_t>(parent)] =
+                    std::max(level[static_cast<std::size_t>(parent)],
+                             level[static_cast<std::size_t>(v)] + 1);
+            }
+        }
+        std::stable_sort(mdOrder.begin(), mdOrder.end(), [&](int x, int y) {
+            return level[static_cast<std::size_t>(x)] < level[static_cast<std::size_t>(y)];
+        });
+    }
+    // Symbolic elimination in that order: each node's later neighbours, fill included.
+    std::vector<std::vector<int>> later; // per position
+    adj = graph;
+    for (const int v : mdOrder) {
+        bs.order.push_back(v);
+        const std::vector<int> nb(adj[static_cast<std::size_t>(v)].begin(),
+                                  adj[static_cast<std::size_t>(v)].end());
+        for (const int a : nb) {
+            auto& sa = adj[static_cast<std::size_t>(a)];
+            sa.erase(v);
             for (const int b : nb) {
                 if (b != a) {
                     sa.insert(b);

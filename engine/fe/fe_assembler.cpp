@@ -293,13 +293,22 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
                                        BlockLdlt& K) {
     using kernel::Vec3;
     alignas(32) double g[15][4]; // d, t12, t13, t22, t23 by component, lane = beam
+    Vector3d rho[4][2];          // world offsets of the ends (beams with offsets)
     for (int l = 0; l < 4; ++l) {
         const FeBeam& b = model.beams[static_cast<std::size_t>(batch.beam[static_cast<std::size_t>(l)])];
         const auto n0 = static_cast<std::size_t>(b.end[0].node);
         const auto n1 = static_cast<std::size_t>(b.end[1].node);
         const Matrix3d& R0 = state.R[n0];
         const Matrix3d& R1 = state.R[n1];
-        const Vector3d d = b.nodeChord0 + (state.u[n1] - state.u[n0]);
+        Vector3d d = b.nodeChord0 + (state.u[n1] - state.u[n0]);
+        if (b.offset[0]) {
+            rho[l][0].noalias() = R0 * b.end[0].offset;
+            d -= rho[l][0];
+        }
+        if (b.offset[1]) {
+            rho[l][1].noalias() = R1 * b.end[1].offset;
+            d += rho[l][1];
+        }
         Vector3d t[4];
         if (b.identityQ[0]) {
             t[0] = R0.col(1);
@@ -364,24 +373,37 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
         const int e = batch.beam[static_cast<std::size_t>(l)];
         const FeBeam& b = model.beams[static_cast<std::size_t>(e)];
         strain += out.energy[l];
-        const double gd[3] = {out.gd.x[l], out.gd.y[l], out.gd.z[l]};
-        forceScale2 += gd[0] * gd[0] + gd[1] * gd[1] + gd[2] * gd[2];
+        const Vector3d gd(out.gd.x[l], out.gd.y[l], out.gd.z[l]);
+        forceScale2 += gd.squaredNorm();
+        Vector3d m0(out.g1.x[l], out.g1.y[l], out.g1.z[l]);
+        Vector3d m1(out.g2.x[l], out.g2.y[l], out.g2.z[l]);
+        const bool off0 = b.offset[0];
+        const bool off1 = b.offset[1];
+        if (off0) {
+            m0 -= rho[l][0].cross(gd);
+        }
+        if (off1) {
+            m1 += rho[l][1].cross(gd);
+        }
         double* f0 = fint + 6 * b.end[0].node;
         double* f1 = fint + 6 * b.end[1].node;
-        f0[0] -= gd[0];
-        f0[1] -= gd[1];
-        f0[2] -= gd[2];
-        f0[3] += out.g1.x[l];
-        f0[4] += out.g1.y[l];
-        f0[5] += out.g1.z[l];
-        f1[0] += gd[0];
-        f1[1] += gd[1];
-        f1[2] += gd[2];
-        f1[3] += out.g2.x[l];
-        f1[4] += out.g2.y[l];
-        f1[5] += out.g2.z[l];
+        for (int k = 0; k < 3; ++k) {
+            f0[k] -= gd(k);
+            f0[3 + k] += m0(k);
+            f1[k] += gd(k);
+            f1[3 + k] += m1(k);
+        }
         if (tangent) {
-            scatterChord(H[l], model.beamBlocks[static_cast<std::size_t>(e)], cK, K);
+            const FeElementBlocks& eb = model.beamBlocks[static_cast<std::size_t>(e)];
+            if (!off0 && !off1) {
+                scatterChord(H[l], eb, cK, K);
+            } else {
+                ChordBlocks cb;
+                NodeBlocks nb;
+                chordBlocks(H[l], cb);
+                toNodeBlocks(cb, rho[l][0], rho[l][1], off0, off1, gd, nb);
+                scatterBlocks(nb, eb, cK, K);
+            }
         }
     }
 }
@@ -399,79 +421,12 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
     double forceScale2 = 0;
     double* fint = ws.fintElements.data();
 
-    BeamChordForce f;
-    BeamChordTangent H;
-    ChordBlocks cb;
     NodeBlocks nb;
-    BeamChordTangent* Hp = tangent ? &H : nullptr;
 
-    // Beams without offsets, four at a time (one per vector lane).
+    // Beams four at a time (one per vector lane): those without offsets first, then those with.
     for (const FeBeamBatch& batch : model.beamBatches) {
         assembleBeamBatch(model, state, batch, tangent, cK, fint, strain, forceScale2, K);
     }
-    // Beams with offset ends, one by one.
-    for (const int ei : model.offsetBeams) {
-        const auto e = static_cast<std::size_t>(ei);
-        const FeBeam& b = model.beams[e];
-        const auto n0 = static_cast<std::size_t>(b.end[0].node);
-        const auto n1 = static_cast<std::size_t>(b.end[1].node);
-        const Matrix3d& R0 = state.R[n0];
-        const Matrix3d& R1 = state.R[n1];
-        Vector3d rho0 = Vector3d::Zero();
-        Vector3d rho1 = Vector3d::Zero();
-        Vector3d d = b.nodeChord0 + (state.u[n1] - state.u[n0]);
-        if (b.offset[0]) {
-            rho0.noalias() = R0 * b.end[0].offset;
-            d -= rho0;
-        }
-        if (b.offset[1]) {
-            rho1.noalias() = R1 * b.end[1].offset;
-            d += rho1;
-        }
-        Vector3d t12, t13, t22, t23;
-        if (b.identityQ[0]) {
-            t12 = R0.col(1);
-            t13 = R0.col(2);
-        } else {
-            t12.noalias() = R0 * b.Q[0].col(1);
-            t13.noalias() = R0 * b.Q[0].col(2);
-        }
-        if (b.identityQ[1]) {
-            t22 = R1.col(1);
-            t23 = R1.col(2);
-        } else {
-            t22.noalias() = R1 * b.Q[1].col(1);
-            t23.noalias() = R1 * b.Q[1].col(2);
-        }
-        strain += evaluateBeamKernel(b.stiffness, d, t12, t13, t22, t23, f, Hp);
-        forceScale2 += f.gd.squaredNorm();
-        double* f0 = fint + 6 * n0;
-        double* f1 = fint + 6 * n1;
-        Vector3d m0 = f.g1;
-        Vector3d m1 = f.g2;
-        if (b.offset[0]) {
-            m0 -= rho0.cross(f.gd);
-        }
-        if (b.offset[1]) {
-            m1 += rho1.cross(f.gd);
-        }
-        for (int k = 0; k < 3; ++k) {
-            f0[k] -= f.gd(k);
-            f0[3 + k] += m0(k);
-            f1[k] += f.gd(k);
-            f1[3 + k] += m1(k);
-        }
-        if (tangent) {
-            if (!b.offset[0] && !b.offset[1]) {
-                scatterChord(H, model.beamBlocks[e], cK, K);
-            } else {
-                chordBlocks(H, cb);
-                toNodeBlocks(cb, rho0, rho1, b.offset[0], b.offset[1], f.gd, nb);
-                scatterBlocks(nb, model.beamBlocks[e], cK, K);
-            }
-        }
-    }
-
     // Trusses: chord tangent k (3x3) only.
     ChordBlocks Ht;
     if (tangent) {

@@ -394,18 +394,20 @@ void FeModel::build() {
     }
     buildBlockStructure();
     beamBatches.clear();
-    offsetBeams.clear();
-    for (std::size_t e = 0; e < beams.size(); ++e) {
-        const FeBeam& b = beams[e];
-        if (b.offset[0] || b.offset[1]) {
-            offsetBeams.push_back(static_cast<int>(e));
-            continue;
+    for (const bool withOffsets : {false, true}) {
+        bool open = false;
+        for (std::size_t e = 0; e < beams.size(); ++e) {
+            const FeBeam& b = beams[e];
+            if ((b.offset[0] || b.offset[1]) != withOffsets) {
+                continue;
+            }
+            if (!open || beamBatches.back().count == 4) {
+                beamBatches.emplace_back();
+                open = true;
+            }
+            FeBeamBatch& batch = beamBatches.back();
+            batch.beam[static_cast<std::size_t>(batch.count++)] = static_cast<int>(e);
         }
-        if (beamBatches.empty() || beamBatches.back().count == 4) {
-            beamBatches.emplace_back();
-        }
-        FeBeamBatch& batch = beamBatches.back();
-        batch.beam[static_cast<std::size_t>(batch.count++)] = static_cast<int>(e);
     }
     for (FeBeamBatch& batch : beamBatches) {
         for (int l = 0; l < 4; ++l) {

@@ -38,7 +38,8 @@ struct FeBeam {
     std::array<bool, 2> offset{};         ///< end k is offset from its node
 };
 
-/// Four beams without end offsets evaluated together by the assembler (one per vector lane), with
+/// Four beams evaluated together by the assembler (one per vector lane; batches of beams without
+/// end offsets first, then batches of beams with offsets), with
 /// their local stiffness in lane order (BeamStiffness fields L0, axial, torsion, y11, y12, z11, z12).
 struct FeBeamBatch {
     std::array<int, 4> beam{}; ///< beam indices (lanes >= count repeat the last one)
@@ -149,8 +150,7 @@ public:
     /// by the compile-time mechanism check and by tests).
     FeBlockStructure blocks;
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
-    std::vector<FeBeamBatch> beamBatches; ///< the beams without offsets, four at a time
-    std::vector<int> offsetBeams;         ///< the others (evaluated one by one)
+    std::vector<FeBeamBatch> beamBatches; ///< all beams, four at a time
     std::vector<int> fixedDofs;            ///< DOF numbers (6 n + k) of the fixed DOFs
     std::vector<double> freeMask;          ///< 6N: 1 for a free DOF, 0 for a fixed one
     std::vector<double> isotropicInertia;  ///< per node: j if inertiaBody = j I, else -1

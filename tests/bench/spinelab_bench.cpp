@@ -1,7 +1,16 @@
-// spinelab-bench: prints steps per second of the implicit step (assembly + one Newton iteration +
-// solve) and of the explicit step, for the reference cantilever (473 / 2,000 / 8,000 nodes, L 0.45
-// m, r 0.01 m, E 1e8 Pa, nu 0.4, 3 kg lumped, base fixed, 5 N tip force, implicit dt 1 ms) and for
-// the spine models built from the default template.
+// spinelab-bench: steps per second of the implicit step (assembly + one Newton iteration + solve)
+// and of the explicit step, for the reference cantilever (473 / 2,000 / 8,000 nodes, L 0.45 m,
+// r 0.01 m, E 1e8 Pa, nu 0.4, 3 kg lumped, base fixed, 5 N tip force, implicit dt 1 ms) and for
+// the spine models built from the default template (40 N on T1, pelvis fixed).
+//
+//   spinelab-bench [SECONDS]           the table (per model SECONDS of each kind of step, default 1)
+//   spinelab-bench --gbench [FLAGS]    the same steps as Google Benchmark benchmarks (FLAGS:
+//                                      --benchmark_filter=..., --benchmark_min_time=..., ...)
+//   spinelab-bench --phases MODEL      assembly / factorisation / solve cost of one implicit step
+//   spinelab-bench --profile MODEL STEPS [explicit]
+//                                      STEPS steps and nothing else (valgrind --tool=callgrind)
+// MODEL: cantilever473 or spine28. Steps per second are given per CPU second of the benchmark
+// thread (one core's capacity, robust on a shared machine) and per wall-clock second.
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
 #include "engine/fe/fe_assembler.h"
@@ -11,10 +20,18 @@
 #include "engine/fe/fe_model.h"
 #include "engine/fe/spine_fe_model.h"
 
+#if defined(SPINELAB_HAVE_GBENCH)
+#include <benchmark/benchmark.h>
+#endif
+
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <functional>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -57,11 +74,92 @@ FeModelSpec cantilever(int nodes) {
     return s;
 }
 
+const SpineAnatomy& anatomy() {
+    static const SpineAnatomy a = buildSpine(defaultSpineSpec());
+    return a;
+}
+
+// T1-pelvis with `elementsPerDisc` beams per disc, pelvis fixed, 40 N posterior-anterior on T1.
+FeModelSpec spine(int elementsPerDisc) {
+    SpineFeOptions o;
+    o.elementsPerDisc = elementsPerDisc;
+    SpineFeModel m = buildSpineFeModel(anatomy(), SpineFeParameters::loadDefault(), o);
+    m.fixPelvis();
+    FeForceSpec f;
+    f.at.node = m.nodeOf("T1");
+    f.force = Eigen::Vector3d(40, 0, 0);
+    m.spec.forces.push_back(f);
+    return m.spec;
+}
+
+struct Case {
+    std::string name;
+    std::function<FeModelSpec()> spec;
+};
+
+// The table's rows. 28 beams/disc: the chapter's 473-node size (478 nodes); 117 and 470: ~2,000
+// and ~8,000 nodes; 2: the default static model.
+std::vector<Case> cases() {
+    std::vector<Case> c;
+    for (const int n : {473, 2000, 8000}) {
+        c.push_back({"cantilever " + std::to_string(n), [n] { return cantilever(n); }});
+    }
+    for (const int epd : {28, 117, 470, 2}) {
+        c.push_back({"spine T1-pelvis, " + std::to_string(epd) + " beams/disc",
+                     [epd] { return spine(epd); }});
+    }
+    return c;
+}
+
+// One model with an implicit (HHT-alpha/Newmark, one Newton iteration per step) and an explicit
+// integrator, each on its own state.
+struct Stepper {
+    std::shared_ptr<const FeModel> model;
+    std::unique_ptr<FeWorkspace> ws;
+    FeState implicitState, explicitState;
+    std::unique_ptr<FeImplicitIntegrator> implicitStep;
+    std::unique_ptr<FeExplicitIntegrator> explicitStep;
+    double explicitDt = 0;
+
+    explicit Stepper(const FeModelSpec& spec) : model(FeModel::compile(spec)) {
+        ws = std::make_unique<FeWorkspace>(*model);
+        implicitState = FeState::initial(*model, 1.0);
+        FeImplicitOptions o;
+        o.dt = 1e-3;
+        o.maxIterations = 1;
+        o.acceptUnconverged = true;
+        implicitStep = std::make_unique<FeImplicitIntegrator>(*model, o);
+        implicitStep->initialize(implicitState, *ws);
+        explicitState = FeState::initial(*model, 1.0);
+        explicitDt = 0.5 * FeExplicitIntegrator::stableTimeStep(*model, explicitState, *ws);
+        explicitStep = std::make_unique<FeExplicitIntegrator>(*model, explicitDt);
+        explicitStep->initialize(explicitState, *ws);
+        implicitStep->initialize(implicitState, *ws); // the workspace is shared: redo
+    }
+    void implicit() { implicitStep->step(implicitState, *ws); }
+    void explicit_() { explicitStep->step(explicitState, *ws); }
+};
+
+double threadSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Rate {
+    double perCpuSecond = 0;
+    double perWallSecond = 0;
+};
+
 template <class F>
-double stepsPerSecond(F&& step, double seconds) {
+Rate stepsPerSecond(F&& step, double seconds) {
     using Clock = std::chrono::steady_clock;
-    int n = 0;
+    for (int k = 0; k < 10; ++k) { // warm-up
+        step();
+    }
+    long n = 0;
     const auto t0 = Clock::now();
+    const double c0 = threadSeconds();
     double elapsed = 0;
     while (elapsed < seconds) {
         for (int k = 0; k < 10; ++k) {
@@ -70,161 +168,158 @@ double stepsPerSecond(F&& step, double seconds) {
         n += 10;
         elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     }
-    return n / elapsed;
+    const double cpu = threadSeconds() - c0;
+    return {static_cast<double>(n) / cpu, static_cast<double>(n) / elapsed};
 }
 
-void row(const std::string& name, const FeModelSpec& spec, double seconds) {
-    auto model = FeModel::compile(spec);
-    FeWorkspace ws(*model);
-    FeState s = FeState::initial(*model, 1.0);
-    FeImplicitOptions o;
-    o.dt = 1e-3;
-    o.maxIterations = 1;
-    o.acceptUnconverged = true;
-    FeImplicitIntegrator im(*model, o);
-    im.initialize(s, ws);
-    const double imp = stepsPerSecond([&] { im.step(s, ws); }, seconds);
-    FeState e = FeState::initial(*model, 1.0);
-    const double dtc = FeExplicitIntegrator::stableTimeStep(*model, e, ws);
-    FeExplicitIntegrator ex(*model, 0.5 * dtc);
-    ex.initialize(e, ws);
-    const double exp = stepsPerSecond([&] { ex.step(e, ws); }, seconds);
-    std::printf("| %-34s | %6d | %6d | %12.0f | %12.0f | %10.3g |\n", name.c_str(),
-                model->nodeCount(), model->freeDofCount(), imp, exp, 0.5 * dtc);
+void row(const Case& c, double seconds) {
+    try {
+        Stepper s(c.spec());
+        // The implicit integrator reuses its last evaluation: run each kind in its own block.
+        const Rate imp = stepsPerSecond([&] { s.implicit(); }, seconds);
+        s.explicitStep->initialize(s.explicitState, *s.ws);
+        const Rate exp = stepsPerSecond([&] { s.explicit_(); }, seconds);
+        std::printf("| %-34s | %6d | %6d | %10.0f | %10.0f | %10.0f | %10.0f | %10.3g |\n",
+                    c.name.c_str(), s.model->nodeCount(), s.model->freeDofCount(),
+                    imp.perCpuSecond, exp.perCpuSecond, imp.perWallSecond, exp.perWallSecond,
+                    s.explicitDt);
+    } catch (const FeModelError& e) {
+        std::printf("| %s: refused by compile: %.80s\n", c.name.c_str(), e.what());
+    }
+    std::fflush(stdout);
 }
 
-} // namespace
+int table(double seconds) {
+    std::printf("| %-34s | %6s | %6s | %10s | %10s | %10s | %10s | %10s |\n", "model", "nodes",
+                "DOFs", "implicit/s", "explicit/s", "impl. wall", "expl. wall", "explicit dt");
+    std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(36, '-').c_str(),
+                std::string(8, '-').c_str(), std::string(8, '-').c_str(),
+                std::string(12, '-').c_str(), std::string(12, '-').c_str(),
+                std::string(12, '-').c_str(), std::string(12, '-').c_str(),
+                std::string(12, '-').c_str());
+    for (const Case& c : cases()) {
+        row(c, seconds);
+    }
+    std::printf("(steps per CPU second of the benchmark thread; 'wall': per wall-clock second)\n");
+    return 0;
+}
 
-// --profile MODEL STEPS [explicit]: runs STEPS steps of one model (cantilever473, spine28) and
-// nothing else, for valgrind --tool=callgrind (instruction counts per step).
+FeModelSpec named(const std::string& which) {
+    return which == "cantilever473" ? cantilever(473) : spine(28);
+}
+
+// STEPS steps of one model and nothing else, for valgrind --tool=callgrind.
 int profile(const std::string& which, int steps, bool explicitStep) {
-    FeModelSpec spec;
-    if (which == "cantilever473") {
-        spec = cantilever(473);
-    } else {
-        const SpineAnatomy anatomy = buildSpine(defaultSpineSpec());
-        SpineFeOptions o;
-        o.elementsPerDisc = 28;
-        SpineFeModel m = buildSpineFeModel(anatomy, SpineFeParameters::loadDefault(), o);
-        m.fixPelvis();
-        FeForceSpec f;
-        f.at.node = m.nodeOf("T1");
-        f.force = Eigen::Vector3d(40, 0, 0);
-        m.spec.forces.push_back(f);
-        spec = m.spec;
-    }
-    auto model = FeModel::compile(spec);
-    FeWorkspace ws(*model);
-    FeState s = FeState::initial(*model, 1.0);
-    if (explicitStep) {
-        const double dtc = FeExplicitIntegrator::stableTimeStep(*model, s, ws);
-        FeExplicitIntegrator ex(*model, 0.5 * dtc);
-        ex.initialize(s, ws);
-        for (int i = 0; i < steps; ++i) {
-            ex.step(s, ws);
-        }
-    } else {
-        FeImplicitOptions o;
-        o.dt = 1e-3;
-        o.maxIterations = 1;
-        o.acceptUnconverged = true;
-        FeImplicitIntegrator im(*model, o);
-        im.initialize(s, ws);
-        for (int i = 0; i < steps; ++i) {
-            im.step(s, ws);
-        }
-    }
+    Stepper s(named(which));
     double sum = 0;
-    for (const Eigen::Vector3d& u : s.u) {
-        sum += u.norm();
+    if (explicitStep) {
+        s.explicitStep->initialize(s.explicitState, *s.ws);
+        for (int i = 0; i < steps; ++i) {
+            s.explicit_();
+        }
+        for (const Eigen::Vector3d& u : s.explicitState.u) {
+            sum += u.norm();
+        }
+    } else {
+        for (int i = 0; i < steps; ++i) {
+            s.implicit();
+        }
+        for (const Eigen::Vector3d& u : s.implicitState.u) {
+            sum += u.norm();
+        }
     }
     std::printf("%s: %d %s steps, sum |u| %.12g m\n", which.c_str(), steps,
                 explicitStep ? "explicit" : "implicit", sum);
     return 0;
 }
 
-// --phases MODEL: the cost of the parts of one implicit step (assembly with tangent, block
-// factorisation, solve), each repeated on the same data.
+// The cost of the parts of one implicit step (assembly with tangent, block factorisation,
+// solve), each repeated on the same data.
 int phases(const std::string& which) {
-    FeModelSpec spec;
-    if (which == "cantilever473") {
-        spec = cantilever(473);
-    } else {
-        const SpineAnatomy anatomy = buildSpine(defaultSpineSpec());
-        SpineFeOptions o;
-        o.elementsPerDisc = 28;
-        SpineFeModel m = buildSpineFeModel(anatomy, SpineFeParameters::loadDefault(), o);
-        m.fixPelvis();
-        FeForceSpec f;
-        f.at.node = m.nodeOf("T1");
-        f.force = Eigen::Vector3d(40, 0, 0);
-        m.spec.forces.push_back(f);
-        spec = m.spec;
-    }
-    auto model = FeModel::compile(spec);
+    auto model = FeModel::compile(named(which));
     FeWorkspace ws(*model);
     FeState s = FeState::initial(*model, 1.0);
     FeAssembler::Options opt;
-    opt.massFactor = 4e6;
-    const double ta = stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, opt); }, 0.5);
-    ws.residual6n = ws.fext - ws.fint;
+    opt.massFactor = 4e6; // dt = 1 ms
+    const double ta = stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, opt); }, 0.5)
+                          .perCpuSecond;
     const double tf = stepsPerSecond(
-        [&] {
-            FeAssembler::assemble(*model, s, ws, opt);
-            ws.blockSolver.factorize(model->blocks);
-        },
-        0.5);
-    ws.delta6n = ws.residual6n;
-    FeConfiguration::maskFixed(*model, ws.delta6n);
+                          [&] {
+                              FeAssembler::assemble(*model, s, ws, opt);
+                              ws.blockSolver.factorize(model->blocks);
+                          },
+                          0.5)
+                          .perCpuSecond;
+    ws.residual6n = ws.fext - ws.fint;
+    FeConfiguration::maskFixed(*model, ws.residual6n);
     const double ts = stepsPerSecond(
-        [&] {
-            ws.delta6n = ws.residual6n;
-            FeConfiguration::maskFixed(*model, ws.delta6n);
-            ws.blockSolver.solveInPlace(model->blocks, ws.delta6n);
-        },
-        0.5);
-    std::printf("%s: assembly %.1f us, factorisation %.1f us, solve %.1f us\n", which.c_str(),
-                1e6 / ta, 1e6 / tf - 1e6 / ta, 1e6 / ts);
+                          [&] {
+                              ws.delta6n = ws.residual6n;
+                              ws.blockSolver.solveInPlace(model->blocks, ws.delta6n);
+                          },
+                          0.5)
+                          .perCpuSecond;
+    std::printf("%s: assembly %.1f us, factorisation %.1f us, solve %.1f us (CPU time)\n",
+                which.c_str(), 1e6 / ta, 1e6 / tf - 1e6 / ta, 1e6 / ts);
     return 0;
 }
 
-int main(int argc, char** argv) {
-    if (argc >= 3 && std::string(argv[1]) == "--phases") {
-        return phases(argv[2]);
+#if defined(SPINELAB_HAVE_GBENCH)
+int gbench(int argc, char** argv) {
+    // Steppers are built once per model and shared by the two benchmarks of the model.
+    static std::vector<std::unique_ptr<Stepper>> steppers;
+    for (const Case& c : cases()) {
+        const std::size_t i = steppers.size();
+        steppers.push_back(nullptr);
+        auto get = [c, i]() -> Stepper& {
+            if (!steppers[i]) {
+                steppers[i] = std::make_unique<Stepper>(c.spec());
+            }
+            return *steppers[i];
+        };
+        benchmark::RegisterBenchmark(("implicit/" + c.name).c_str(),
+                                     [get](benchmark::State& st) {
+                                         Stepper& s = get();
+                                         for (auto _ : st) {
+                                             s.implicit();
+                                         }
+                                         st.counters["nodes"] = s.model->nodeCount();
+                                     });
+        benchmark::RegisterBenchmark(("explicit/" + c.name).c_str(),
+                                     [get](benchmark::State& st) {
+                                         Stepper& s = get();
+                                         s.explicitStep->initialize(s.explicitState, *s.ws);
+                                         for (auto _ : st) {
+                                             s.explicit_();
+                                         }
+                                         st.counters["nodes"] = s.model->nodeCount();
+                                     });
     }
-    if (argc >= 4 && std::string(argv[1]) == "--profile") {
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
+#endif
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (argc >= 4 && first == "--profile") {
         return profile(argv[2], std::stoi(argv[3]), argc >= 5 && std::string(argv[4]) == "explicit");
     }
-    const double seconds = argc > 1 ? std::stod(argv[1]) : 1.0;
-    std::printf("| %-34s | %6s | %6s | %12s | %12s | %10s |\n", "model", "nodes", "DOFs",
-                "implicit/s", "explicit/s", "explicit dt");
-    std::printf("|%s|%s|%s|%s|%s|%s|\n", std::string(36, '-').c_str(), std::string(8, '-').c_str(),
-                std::string(8, '-').c_str(), std::string(14, '-').c_str(),
-                std::string(14, '-').c_str(), std::string(12, '-').c_str());
-    for (const int n : {473, 2000, 8000}) {
-        row("cantilever " + std::to_string(n), cantilever(n), seconds);
-        std::fflush(stdout);
+    if (argc >= 3 && first == "--phases") {
+        return phases(argv[2]);
     }
-    const SpineAnatomy anatomy = buildSpine(defaultSpineSpec());
-    const SpineFeParameters p = SpineFeParameters::loadDefault();
-    // 28 beams/disc: the chapter's 473-node size (478 nodes); 117 and 470: ~2,000 and ~8,000 nodes;
-    // 2: the default static model.
-    for (const int epd : {28, 117, 470, 2}) {
-        SpineFeOptions o;
-        o.elementsPerDisc = epd;
-        SpineFeModel m = buildSpineFeModel(anatomy, p, o);
-        m.fixPelvis();
-        FeForceSpec f;
-        f.at.node = m.nodeOf("T1");
-        f.force = Eigen::Vector3d(40, 0, 0);
-        m.spec.forces.push_back(f);
-        try {
-            row("spine T1-pelvis, " + std::to_string(epd) + " beams/disc", m.spec, seconds);
-        } catch (const FeModelError& e) {
-            std::printf("| spine T1-pelvis, %d beams/disc: %d nodes, refused by compile: %.80s\n",
-                        epd, static_cast<int>(m.spec.nodes.size()), e.what());
-        }
-        std::fflush(stdout);
+    if (first == "--gbench") {
+#if defined(SPINELAB_HAVE_GBENCH)
+        argv[1] = argv[0];
+        return gbench(argc - 1, argv + 1);
+#else
+        std::fprintf(stderr, "spinelab-bench was built without Google Benchmark\n");
+        return 2;
+#endif
     }
-    return 0;
+    return table(argc > 1 ? std::stod(argv[1]) : 1.0);
 }

@@ -116,6 +116,40 @@ TEST(NoAllocation, ImplicitStepsWithMovingSpringTarget) {
     EXPECT_GT(s.x.back().y(), 0.001); // the spring pulled the tip up
 }
 
+// The same with follower loads: a non-symmetric tangent (block LU path).
+TEST(NoAllocation, ImplicitStepsWithFollowerLoads) {
+    FeModelSpec spec = hapticCantilever();
+    FeForceSpec f;
+    f.at.node = static_cast<int>(spec.nodes.size()) - 1;
+    f.force = Eigen::Vector3d(0, 0, -0.5);
+    f.follower = true;
+    spec.forces.push_back(f);
+    FeMomentSpec m;
+    m.node = f.at.node;
+    m.moment = Eigen::Vector3d(0.01, 0.0, 0.02);
+    m.follower = true;
+    spec.moments.push_back(m);
+    auto model = FeModel::compile(spec);
+    ASSERT_TRUE(model->nonSymmetricTangent);
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 1.0);
+    FeImplicitOptions o;
+    o.dt = 1e-3;
+    o.maxIterations = 3;
+    o.acceptUnconverged = true;
+    FeImplicitIntegrator im(*model, o);
+    im.initialize(s, ws);
+    ASSERT_TRUE(im.step(s, ws).ok());
+    const long before = gAllocations.load();
+    int ok = 0;
+    for (int i = 0; i < 100; ++i) {
+        s.springTarget[0].y() += 1e-4;
+        ok += im.step(s, ws).ok() ? 1 : 0;
+    }
+    EXPECT_EQ(gAllocations.load() - before, 0);
+    EXPECT_EQ(ok, 100);
+}
+
 TEST(NoAllocation, ExplicitSteps) {
     auto model = FeModel::compile(hapticCantilever());
     FeWorkspace ws(*model);

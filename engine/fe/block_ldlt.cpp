@@ -357,12 +357,30 @@ void BlockLdlt::mask(const FeBlockStructure& s) {
 
 bool BlockLdlt::factorize(const FeBlockStructure& s) {
     mask(s);
-    return m_nonSymmetric ? factorizeGeneral(s) : factorizeSymmetric(s);
+    return m_nonSymmetric ? factorizeGeneral(s) : factorizeSymmetric(s, nullptr);
+}
+
+bool BlockLdlt::factorizeAndSolve(const FeBlockStructure& s, Eigen::VectorXd& b) {
+    mask(s);
+    if (m_nonSymmetric) {
+        if (!factorizeGeneral(s)) {
+            return false;
+        }
+        solveInPlace(s, b);
+        return true;
+    }
+    if (!factorizeSymmetric(s, b.data())) {
+        return false;
+    }
+    backward(s, b.data());
+    return true;
 }
 
 SPINE_FE_HOT
-bool BlockLdlt::factorizeSymmetric(const FeBlockStructure& s) {
+bool BlockLdlt::factorizeSymmetric(const FeBlockStructure& s, double* x) {
+    const int* order = s.order.data();
     const int* nbrStart = s.nbrStart.data();
+    const int* nbrPos = s.nbrPos.data();
     const int* nbrBlock = s.nbrBlock.data();
     const int* updStart = s.updStart.data();
     const int* upd = s.upd.data();
@@ -377,6 +395,14 @@ bool BlockLdlt::factorizeSymmetric(const FeBlockStructure& s) {
         for (int k = 0; k < cnt; ++k) {
             rightSolveLt(D, dinv, m_blocks[static_cast<std::size_t>(nbrBlock[s0 + k])].data(),
                          m_tmp[static_cast<std::size_t>(k)].data());
+        }
+        if (x != nullptr) { // the forward substitution of this node, while its blocks are hot
+            double* xi = x + 6 * order[p];
+            forwardPivot(D, dinv, xi);
+            for (int k = 0; k < cnt; ++k) {
+                subVu(m_blocks[static_cast<std::size_t>(nbrBlock[s0 + k])].data(), xi,
+                      x + 6 * order[nbrPos[s0 + k]]);
+            }
         }
         for (int u = updStart[p]; u < updStart[p + 1]; u += 3) {
             const int ka = upd[u];
@@ -472,6 +498,15 @@ void BlockLdlt::solveInPlace(const FeBlockStructure& s, Eigen::VectorXd& b) cons
                   x + 6 * order[nbrPos[k]]);
         }
     }
+    backward(s, x);
+}
+
+SPINE_FE_HOT
+void BlockLdlt::backward(const FeBlockStructure& s, double* x) const {
+    const int* order = s.order.data();
+    const int* nbrStart = s.nbrStart.data();
+    const int* nbrPos = s.nbrPos.data();
+    const int* nbrBlock = s.nbrBlock.data();
     for (int p = s.positions; p-- > 0;) {
         // x_i = L^-T (u_i - D^-1 sum_a V_a^T x_a).
         double t[6] = {0, 0, 0, 0, 0, 0};

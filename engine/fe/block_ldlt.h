@@ -48,11 +48,15 @@ public:
     bool factorize(const FeBlockStructure& s);
     /// Solves K x = b in place (b: 6N node-major; the entries of fixed DOFs must be 0 and stay 0).
     void solveInPlace(const FeBlockStructure& s, Eigen::VectorXd& b) const;
+    /// factorize() and solveInPlace() in one: the forward substitution runs inside the
+    /// factorisation, node by node. False (b undefined) if a pivot is zero or not finite.
+    bool factorizeAndSolve(const FeBlockStructure& s, Eigen::VectorXd& b);
 
     bool nonSymmetric() const { return m_nonSymmetric; }
 
 private:
-    bool factorizeSymmetric(const FeBlockStructure& s);
+    bool factorizeSymmetric(const FeBlockStructure& s, double* forward);
+    void backward(const FeBlockStructure& s, double* x) const;
     bool factorizeGeneral(const FeBlockStructure& s);
     void mask(const FeBlockStructure& s);
 

@@ -302,13 +302,12 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             }
             break;
         }
-        if (!ws.blockSolver.factorize(bs)) {
+        simd::copy(ws.delta6n.data(), ws.residual6n.data(), n6);
+        if (!ws.blockSolver.factorizeAndSolve(bs, ws.delta6n)) {
             rep.status = FeStatus::SingularTangent;
             rep.message = "singular effective tangent in the implicit step";
             break;
         }
-        simd::copy(ws.delta6n.data(), ws.residual6n.data(), n6);
-        ws.blockSolver.solveInPlace(bs, ws.delta6n);
         lastStep = accumulate(ws.step6n, ws.delta6n);
         ++rep.iterations;
         newmarkConfiguration(m_model, s0, state, ws.step6n);

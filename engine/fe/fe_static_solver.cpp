@@ -77,13 +77,12 @@ FeSolveReport FeStaticSolver::equilibrate(const FeModel& model, FeState& state, 
                           " iterations (residual " + std::to_string(rn) + " N)";
             break;
         }
-        if (!ws.blockSolver.factorize(model.blocks)) {
+        ws.delta6n = ws.residual6n;
+        if (!ws.blockSolver.factorizeAndSolve(model.blocks, ws.delta6n)) {
             rep.status = FeStatus::SingularTangent;
             rep.message = "singular tangent stiffness (unstable or under-constrained)";
             break;
         }
-        ws.delta6n = ws.residual6n;
-        ws.blockSolver.solveInPlace(model.blocks, ws.delta6n);
         if (!ws.delta6n.allFinite()) {
             rep.status = FeStatus::Diverged;
             rep.message = "non-finite Newton increment";

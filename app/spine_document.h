@@ -100,7 +100,7 @@ private:
     engine::Project m_project;
     engine::SpineAnatomy m_anatomy;
     QString m_filePath;
-    QString m_convertedFrom; ///< the older file a converted document was read from
+    QString m_convertedFrom;          ///< the older file a converted document was read from
     bool m_untrackedModified = false; ///< radiographs or bending changed since the last save
     QUndoStack* m_undoStack = nullptr;
 };

@@ -187,8 +187,8 @@ BeamStiffness beamStiffness(const BeamSection& s) {
 SPINE_FE_HOT
 double evaluateBeamKernel(const BeamStiffness& k, const Eigen::Vector3d& d,
                           const Eigen::Vector3d& t12, const Eigen::Vector3d& t13,
-                          const Eigen::Vector3d& t22, const Eigen::Vector3d& t23,
-                          BeamChordForce& f, BeamChordTangent* H, BeamStress* stress) {
+                          const Eigen::Vector3d& t22, const Eigen::Vector3d& t23, BeamChordForce& f,
+                          BeamChordTangent* H, BeamStress* stress) {
     kernel::BeamIn<double> in;
     in.L0 = k.L0;
     in.axial = k.axial;

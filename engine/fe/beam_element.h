@@ -51,8 +51,8 @@ struct BeamStress {
 /// coefficients EI/L0 (4 + Phi)/(1 + Phi) and EI/L0 (2 - Phi)/(1 + Phi).
 struct BeamStiffness {
     double L0 = 0;
-    double axial = 0;   ///< EA/L0
-    double torsion = 0; ///< GJ/L0
+    double axial = 0;        ///< EA/L0
+    double torsion = 0;      ///< GJ/L0
     double y11 = 0, y12 = 0; ///< bending about local axis 2
     double z11 = 0, z12 = 0; ///< bending about local axis 3
 };
@@ -97,8 +97,8 @@ struct BeamChordTangent {
 /// outer products. Returns the strain energy.
 double evaluateBeamKernel(const BeamStiffness& k, const Eigen::Vector3d& d,
                           const Eigen::Vector3d& t12, const Eigen::Vector3d& t13,
-                          const Eigen::Vector3d& t22, const Eigen::Vector3d& t23,
-                          BeamChordForce& f, BeamChordTangent* H, BeamStress* stress = nullptr);
+                          const Eigen::Vector3d& t22, const Eigen::Vector3d& t23, BeamChordForce& f,
+                          BeamChordTangent* H, BeamStress* stress = nullptr);
 
 /// Evaluates a beam whose end points are p1, p2 and end triads T1, T2 (columns: local axes 1, 2,
 /// 3). Returns the strain energy; g receives the gradient w.r.t. (dp1, dth1, dp2, dth2) (the

@@ -109,7 +109,7 @@ SPINE_FE_INLINE void beam(const BeamIn<T>& in, BeamOut<T>& out) {
     const Vec3<T> v2 = s3 * t23 - s5 * t22;
     const Vec3<T> v = v1 + v2;
     const T ev = dot(e, v);
-    const Vec3<T> pv = v - ev * e; // P v
+    const Vec3<T> pv = v - ev * e;                               // P v
     const Vec3<T> c = 0.5 * (cross(t13, t22) - cross(t12, t23)); // torsion gradient, end 1
     out.gd = s0 * e + il * pv;
     out.g1 = s1 * c + cross(v1, e);
@@ -169,8 +169,7 @@ SPINE_FE_INLINE void beam(const BeamIn<T>& in, BeamOut<T>& out) {
                     H[j][i] = dd;
                     H[i][j] = dd;
                     // Torsion-symmetric part and the two spin-spin diagonal blocks.
-                    const T tsym =
-                        hh * (t13i * t22j + t22i * t13j - t12i * t23j - t23i * t12j);
+                    const T tsym = hh * (t13i * t22j + t22i * t13j - t12i * t23j - t23i * t12j);
                     const T cc = kt * ci * cj;
                     const T u11 = cc + in.y11 * w2i * w2j + in.z11 * w4i * w4j + tsym +
                                   (diagT - ev1) * delta + 0.5 * (ei * v1j + at(v1, i) * ej);

@@ -66,11 +66,11 @@ SPINE_FE_INLINE bool ldl6(double* __restrict A, double* __restrict dinv) {
     return check == 0.0;
 }
 
+using simd::D4;
 using simd::load2;
 using simd::load4;
 using simd::store2;
 using simd::store4;
-using simd::D4;
 using simd::V2;
 using simd::V4;
 
@@ -219,11 +219,14 @@ SPINE_FE_INLINE void addVtx(const double* __restrict V, const double* __restrict
                    __builtin_shuffle(p[2], p[3], V4i{1, 5, 3, 7});
     const D4 h45 = __builtin_shuffle(p[4], p[5], V4i{0, 4, 2, 6}) +
                    __builtin_shuffle(p[4], p[5], V4i{1, 5, 3, 7});
-    const D4 s03 = __builtin_shuffle(h01, h23, V4i{0, 1, 4, 5}) +
-                   __builtin_shuffle(h01, h23, V4i{2, 3, 6, 7});
-    const V2 q01 = __builtin_shuffle(q[0], q[1], V2i{0, 2}) + __builtin_shuffle(q[0], q[1], V2i{1, 3});
-    const V2 q23 = __builtin_shuffle(q[2], q[3], V2i{0, 2}) + __builtin_shuffle(q[2], q[3], V2i{1, 3});
-    const V2 q45 = __builtin_shuffle(q[4], q[5], V2i{0, 2}) + __builtin_shuffle(q[4], q[5], V2i{1, 3});
+    const D4 s03 =
+        __builtin_shuffle(h01, h23, V4i{0, 1, 4, 5}) + __builtin_shuffle(h01, h23, V4i{2, 3, 6, 7});
+    const V2 q01 =
+        __builtin_shuffle(q[0], q[1], V2i{0, 2}) + __builtin_shuffle(q[0], q[1], V2i{1, 3});
+    const V2 q23 =
+        __builtin_shuffle(q[2], q[3], V2i{0, 2}) + __builtin_shuffle(q[2], q[3], V2i{1, 3});
+    const V2 q45 =
+        __builtin_shuffle(q[4], q[5], V2i{0, 2}) + __builtin_shuffle(q[4], q[5], V2i{1, 3});
     const D4 q03 = {q01[0], q01[1], q23[0], q23[1]};
     const D4 t03 = s03 + q03;
     t[0] += t03[0];
@@ -340,7 +343,8 @@ void BlockLdlt::mask(const FeBlockStructure& s) {
             }
         }
         for (int m = s.maskStart[q]; m < s.maskStart[q + 1]; ++m) {
-            Matrix6d& B = m_blocks[static_cast<std::size_t>(s.maskBlock[static_cast<std::size_t>(m)])];
+            Matrix6d& B =
+                m_blocks[static_cast<std::size_t>(s.maskBlock[static_cast<std::size_t>(m)])];
             const bool row = s.maskRow[static_cast<std::size_t>(m)] != 0;
             for (int k = 0; k < 6; ++k) {
                 if (fx[static_cast<std::size_t>(k)]) {
@@ -436,7 +440,8 @@ bool BlockLdlt::factorizeGeneral(const FeBlockStructure& s) {
         const int s0 = s.nbrStart[static_cast<std::size_t>(p)];
         const int cnt = s.nbrStart[static_cast<std::size_t>(p) + 1] - s0;
         for (int k = 0; k < cnt; ++k) {
-            Matrix6d& A = m_blocks[static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(s0 + k)])];
+            Matrix6d& A =
+                m_blocks[static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(s0 + k)])];
             m_tmp[static_cast<std::size_t>(k)].noalias() = A * P; // L_a = A_ai P^-1
         }
         for (int u = s.updStart[static_cast<std::size_t>(p)];

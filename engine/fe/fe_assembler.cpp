@@ -120,7 +120,8 @@ SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, co
     nb.t2x1 = -X2.transpose();
 }
 
-SPINE_FE_INLINE void scatterBlocks(const NodeBlocks& nb, const FeElementBlocks& eb, double cK, BlockLdlt& K) {
+SPINE_FE_INLINE void scatterBlocks(const NodeBlocks& nb, const FeElementBlocks& eb, double cK,
+                                   BlockLdlt& K) {
     if (eb.diag0 >= 0) {
         double* b = K.block(eb.diag0);
         add3(b, 0, 0, cK, nb.x1x1);
@@ -151,12 +152,12 @@ SPINE_FE_INLINE void scatterBlocks(const NodeBlocks& nb, const FeElementBlocks& 
     }
 }
 
+using simd::D4;
 using simd::load2;
 using simd::load4;
 using simd::store2;
 using simd::store4;
 using simd::V2;
-using simd::D4;
 using simd::V4;
 
 // col[0..5] += [a0 a1 a2 b0 b1 b2] (two padded 3-blocks into one 6-row column).
@@ -210,8 +211,8 @@ SPINE_FE_INLINE void scatterChord(const BeamChordTangent& H, const FeElementBloc
 }
 
 // Node-local 3x3 block (rows r0, columns c0) of node `node`'s diagonal block.
-SPINE_FE_INLINE void addNodeBlock(const FeModel& model, BlockLdlt& K, int node, int r0, int c0, double c,
-                         const Matrix3d& m) {
+SPINE_FE_INLINE void addNodeBlock(const FeModel& model, BlockLdlt& K, int node, int r0, int c0,
+                                  double c, const Matrix3d& m) {
     const int p = model.blocks.position[static_cast<std::size_t>(node)];
     if (p >= 0) {
         add3(K.block(p), r0, c0, c, m);
@@ -295,7 +296,8 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
     alignas(32) double g[15][4]; // d, t12, t13, t22, t23 by component, lane = beam
     Vector3d rho[4][2];          // world offsets of the ends (beams with offsets)
     for (int l = 0; l < 4; ++l) {
-        const FeBeam& b = model.beams[static_cast<std::size_t>(batch.beam[static_cast<std::size_t>(l)])];
+        const FeBeam& b =
+            model.beams[static_cast<std::size_t>(batch.beam[static_cast<std::size_t>(l)])];
         const auto n0 = static_cast<std::size_t>(b.end[0].node);
         const auto n1 = static_cast<std::size_t>(b.end[1].node);
         const Matrix3d& R0 = state.R[n0];
@@ -443,9 +445,8 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
         const Vector3d rho0 = state.R[n0] * t.end[0].offset;
         const Vector3d rho1 = state.R[n1] * t.end[1].offset;
         const Vector3d d = t.nodeChord0 + (state.u[n1] - state.u[n0]) + (rho1 - rho0);
-        const TrussResult r = evaluateTrussChord(d, t.EA, t.L0, t.tensionOnly,
-                                                 tangent ? &Ht.dd : nullptr, t.toeStrain,
-                                                 t.pretension);
+        const TrussResult r = evaluateTrussChord(
+            d, t.EA, t.L0, t.tensionOnly, tangent ? &Ht.dd : nullptr, t.toeStrain, t.pretension);
         if (!r.active) {
             continue; // slack
         }
@@ -722,7 +723,8 @@ Eigen::MatrixXd FeAssembler::denseTangent(const FeModel& model, const FeWorkspac
         put(n, n, ws.blockSolver.matrix(p));
         for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
              k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
-            const int a = bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
+            const int a =
+                bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
             const BlockLdlt::Matrix6d& B =
                 ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]);
             put(a, n, B);
@@ -758,7 +760,8 @@ void FeAssembler::fillSparseTangent(const FeModel& model, FeWorkspace& ws) {
         put(n, n, ws.blockSolver.matrix(p), false);
         for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
              k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
-            const int a = bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
+            const int a =
+                bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
             put(a, n, ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
         }
     }

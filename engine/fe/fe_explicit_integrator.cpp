@@ -83,7 +83,8 @@ double FeExplicitIntegrator::stableTimeStep(const FeModel& model, const FeState&
         add(n, n, ws.blockSolver.matrix(p), false);
         for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
              k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
-            const int a = bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
+            const int a =
+                bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
             add(a, n, ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
         }
     }

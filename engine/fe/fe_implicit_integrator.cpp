@@ -274,9 +274,8 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
         const ResidualNorms norms = newmarkResidual(m_model, c, state, ws);
         const double rn = std::sqrt(norms.r2);
         rep.residual = rn;
-        const double ref =
-            std::max({std::sqrt(norms.fext2), std::sqrt(norms.fint2), std::sqrt(norms.inertia2),
-                      1e-12});
+        const double ref = std::max(
+            {std::sqrt(norms.fext2), std::sqrt(norms.fint2), std::sqrt(norms.inertia2), 1e-12});
         if (!finite || !std::isfinite(rn)) {
             rep.status = FeStatus::Diverged;
             rep.message = "non-finite forces (NaN/Inf) in the implicit step";

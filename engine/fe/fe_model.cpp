@@ -460,7 +460,8 @@ void FeModel::buildBlockStructure() {
     // Node graph of the element couplings.
     std::vector<std::set<int>> adj(nn);
     auto couple = [&](int a, int b) {
-        if (a != b && inSystem[static_cast<std::size_t>(a)] && inSystem[static_cast<std::size_t>(b)]) {
+        if (a != b && inSystem[static_cast<std::size_t>(a)] &&
+            inSystem[static_cast<std::size_t>(b)]) {
             adj[static_cast<std::size_t>(a)].insert(b);
             adj[static_cast<std::size_t>(b)].insert(a);
         }
@@ -520,8 +521,8 @@ void FeModel::buildBlockStructure() {
             int parent = -1;
             for (const int a : nb) {
                 if (mdPos[static_cast<std::size_t>(a)] > mdPos[static_cast<std::size_t>(v)] &&
-                    (parent < 0 ||
-                     mdPos[static_cast<std::size_t>(a)] < mdPos[static_cast<std::size_t>(parent)])) {
+                    (parent < 0 || mdPos[static_cast<std::size_t>(a)] <
+                                       mdPos[static_cast<std::size_t>(parent)])) {
                     parent = a;
                 }
             }

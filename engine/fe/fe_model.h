@@ -32,15 +32,16 @@ struct FeBeam {
     Eigen::Vector3d nodeChord0 = Eigen::Vector3d::Zero(); ///< X0[end 1 node] - X0[end 0 node]
     std::array<Eigen::Matrix3d, 2> Q; ///< element reference triad in each end node's frame
     BeamSection section;
-    int spec = -1; ///< index into FeModelSpec::beams
-    BeamStiffness stiffness;              ///< the section's local stiffness, precomputed
-    std::array<bool, 2> identityQ{};      ///< Q[k] is the identity (the triad is the node frame)
-    std::array<bool, 2> offset{};         ///< end k is offset from its node
+    int spec = -1;                   ///< index into FeModelSpec::beams
+    BeamStiffness stiffness;         ///< the section's local stiffness, precomputed
+    std::array<bool, 2> identityQ{}; ///< Q[k] is the identity (the triad is the node frame)
+    std::array<bool, 2> offset{};    ///< end k is offset from its node
 };
 
 /// Four beams evaluated together by the assembler (one per vector lane; batches of beams without
 /// end offsets first, then batches of beams with offsets), with
-/// their local stiffness in lane order (BeamStiffness fields L0, axial, torsion, y11, y12, z11, z12).
+/// their local stiffness in lane order (BeamStiffness fields L0, axial, torsion, y11, y12, z11,
+/// z12).
 struct FeBeamBatch {
     std::array<int, 4> beam{}; ///< beam indices (lanes >= count repeat the last one)
     int count = 0;
@@ -62,9 +63,9 @@ struct FeElementBlocks {
 /// fill, and the Schur-complement update lists. Fully fixed nodes are not in the system; the fixed
 /// DOFs of partially fixed nodes are masked (identity rows) by the factorisation.
 struct FeBlockStructure {
-    int nodes = 0;       ///< N
-    int positions = 0;   ///< nodes in the system (with a free DOF); diagonal blocks 0..positions-1
-    int blockCount = 0;  ///< diagonal + off-diagonal blocks
+    int nodes = 0;      ///< N
+    int positions = 0;  ///< nodes in the system (with a free DOF); diagonal blocks 0..positions-1
+    int blockCount = 0; ///< diagonal + off-diagonal blocks
     std::vector<int> order;    ///< elimination position -> node; block p is its diagonal block
     std::vector<int> position; ///< node -> position (= diagonal block), -1 if fully fixed
     std::vector<int> nbrStart; ///< per position: range in nbrNode / nbrBlock
@@ -151,9 +152,9 @@ public:
     FeBlockStructure blocks;
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
     std::vector<FeBeamBatch> beamBatches; ///< all beams, four at a time
-    std::vector<int> fixedDofs;            ///< DOF numbers (6 n + k) of the fixed DOFs
-    std::vector<double> freeMask;          ///< 6N: 1 for a free DOF, 0 for a fixed one
-    std::vector<double> isotropicInertia;  ///< per node: j if inertiaBody = j I, else -1
+    std::vector<int> fixedDofs;           ///< DOF numbers (6 n + k) of the fixed DOFs
+    std::vector<double> freeMask;         ///< 6N: 1 for a free DOF, 0 for a fixed one
+    std::vector<double> isotropicInertia; ///< per node: j if inertiaBody = j I, else -1
     /// True if the tangent has non-symmetric terms (the load stiffness of moments and of follower
     /// forces): the block solver then uses a block LU instead of the block LDL^T.
     bool nonSymmetricTangent = false;

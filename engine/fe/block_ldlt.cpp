@@ -7,7 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(SPINELAB_NO_TARGET_CLONES)
+#define SPINE_FE_AVX512_PATH 1
+#include <immintrin.h>
+#endif
 
 namespace spine::engine {
 namespace {
@@ -281,6 +287,11 @@ copy(double* __restrict dst, const double* __restrict src, std::size_t n) {
 
 void BlockLdlt::allocate(const FeBlockStructure& s, bool nonSymmetric) {
     m_nonSymmetric = nonSymmetric;
+#if defined(SPINE_FE_AVX512_PATH)
+    m_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+               __builtin_cpu_supports("avx512dq");
+#endif
+    m_scratch.assign(static_cast<std::size_t>(2 * 48 * std::max(1, s.maxNeighbours) + 8), 0.0);
     m_blocks.assign(static_cast<std::size_t>(std::max(1, s.blockCount)), Matrix6d::Zero());
     m_upper.assign(nonSymmetric ? m_blocks.size() : 0, Matrix6d::Zero());
     m_tmp.assign(static_cast<std::size_t>(std::max(1, s.maxNeighbours)), Matrix6d::Zero());
@@ -361,7 +372,10 @@ void BlockLdlt::mask(const FeBlockStructure& s) {
 
 bool BlockLdlt::factorize(const FeBlockStructure& s) {
     mask(s);
-    return m_nonSymmetric ? factorizeGeneral(s) : factorizeSymmetric(s, nullptr);
+    if (m_nonSymmetric) {
+        return factorizeGeneral(s);
+    }
+    return m_avx512 ? factorizeSymmetricAvx512(s, nullptr) : factorizeSymmetric(s, nullptr);
 }
 
 bool BlockLdlt::factorizeAndSolve(const FeBlockStructure& s, Eigen::VectorXd& b) {
@@ -373,7 +387,7 @@ bool BlockLdlt::factorizeAndSolve(const FeBlockStructure& s, Eigen::VectorXd& b)
         solveInPlace(s, b);
         return true;
     }
-    if (!factorizeSymmetric(s, b.data())) {
+    if (!(m_avx512 ? factorizeSymmetricAvx512(s, b.data()) : factorizeSymmetric(s, b.data()))) {
         return false;
     }
     backward(s, b.data());
@@ -424,6 +438,124 @@ bool BlockLdlt::factorizeSymmetric(const FeBlockStructure& s, double* x) {
     }
     return true;
 }
+
+#if defined(SPINE_FE_AVX512_PATH)
+// AVX-512 block kernels: a 6-row block column is one 8-wide vector (masked loads and stores of
+// the blocks; lanes 6, 7 are zero). The pivot's V and V D^-1 blocks also go to 8-row scratch
+// blocks (unmasked stores, so that the loads that follow are forwarded), from which the Schur
+// updates and the forward substitution read them. Same operations in the same order as the
+// generic kernels (fused multiply-adds): the results agree to round-off.
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx512dq,avx2,fma,bmi,bmi2,lzcnt,popcnt")
+#pragma GCC diagnostic push
+// GCC 12 warns inside its own intrinsics (_mm256_undefined_pd) when they are inlined here.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+namespace {
+
+constexpr __mmask8 kRows6 = 0x3F;
+
+inline __m512d loadColumn(const double* p) {
+    const __m512d lo = _mm512_insertf64x4(_mm512_setzero_pd(), _mm256_loadu_pd(p), 0);
+    return _mm512_insertf64x2(lo, _mm_loadu_pd(p + 4), 2);
+}
+inline void storeColumn(double* p, __m512d v) {
+    _mm256_storeu_pd(p, _mm512_castpd512_pd256(v));
+    _mm_storeu_pd(p + 4, _mm512_extractf64x2_pd(v, 2));
+}
+
+// V = A L^-T, stored in A (6-row columns) and in v8 (8-row columns); t8 = V D^-1 (8-row).
+inline void rightSolveLt512(const double* __restrict L, const double* __restrict dinv,
+                            double* __restrict A, double* __restrict v8, double* __restrict t8) {
+    __m512d h[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        h[j] = loadColumn(A + 6 * j);
+#pragma GCC unroll 6
+        for (int m = 0; m < j; ++m) {
+            h[j] = _mm512_fnmadd_pd(_mm512_set1_pd(L[6 * m + j]), h[m], h[j]);
+        }
+        storeColumn(A + 6 * j, h[j]);
+        _mm512_store_pd(v8 + 8 * j, h[j]);
+        _mm512_store_pd(t8 + 8 * j, _mm512_mul_pd(_mm512_set1_pd(dinv[j]), h[j]));
+    }
+}
+
+// T -= X Y^T (T: 6x6 block; X, Y: 8-row scratch blocks). For a diagonal target only the lower
+// triangle matters; the whole columns are computed (one vector each).
+inline void subXYt512(const double* __restrict X, const double* __restrict Y,
+                      double* __restrict T) {
+    __m512d x[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        x[j] = _mm512_load_pd(X + 8 * j);
+    }
+#pragma GCC unroll 6
+    for (int c = 0; c < 6; ++c) {
+        __m512d a = loadColumn(T + 6 * c);
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) {
+            a = _mm512_fnmadd_pd(_mm512_set1_pd(Y[8 * j + c]), x[j], a);
+        }
+        storeColumn(T + 6 * c, a);
+    }
+}
+
+// x_a -= V u (V: 8-row scratch block).
+inline void subVu512(const double* __restrict V, const double* __restrict u,
+                     double* __restrict xa) {
+    __m512d a = loadColumn(xa);
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        a = _mm512_fnmadd_pd(_mm512_set1_pd(u[j]), _mm512_load_pd(V + 8 * j), a);
+    }
+    storeColumn(xa, a);
+}
+
+} // namespace
+
+bool BlockLdlt::factorizeSymmetricAvx512(const FeBlockStructure& s, double* x) {
+    const int* order = s.order.data();
+    const int* nbrStart = s.nbrStart.data();
+    const int* nbrPos = s.nbrPos.data();
+    const int* nbrBlock = s.nbrBlock.data();
+    const int* updStart = s.updStart.data();
+    const int* upd = s.upd.data();
+    double* scratch = m_scratch.data();
+    scratch += (64 - reinterpret_cast<std::uintptr_t>(scratch) % 64) % 64 / sizeof(double);
+    const int stride = 48 * std::max(1, s.maxNeighbours);
+    for (int p = 0; p < s.positions; ++p) {
+        double* D = m_blocks[static_cast<std::size_t>(p)].data();
+        double* dinv = m_dinv[static_cast<std::size_t>(p)].data();
+        if (!ldl6(D, dinv)) {
+            return false;
+        }
+        const int s0 = nbrStart[p];
+        const int cnt = nbrStart[p + 1] - s0;
+        for (int k = 0; k < cnt; ++k) {
+            rightSolveLt512(D, dinv, m_blocks[static_cast<std::size_t>(nbrBlock[s0 + k])].data(),
+                            scratch + 48 * k, scratch + stride + 48 * k);
+        }
+        if (x != nullptr) { // the forward substitution of this node, while its blocks are hot
+            double* xi = x + 6 * order[p];
+            forwardPivot(D, dinv, xi);
+            for (int k = 0; k < cnt; ++k) {
+                subVu512(scratch + 48 * k, xi, x + 6 * order[nbrPos[s0 + k]]);
+            }
+        }
+        for (int u = updStart[p]; u < updStart[p + 1]; u += 3) {
+            subXYt512(scratch + 48 * upd[u], scratch + stride + 48 * upd[u + 1],
+                      m_blocks[static_cast<std::size_t>(upd[u + 2])].data());
+        }
+    }
+    return true;
+}
+#pragma GCC diagnostic pop
+#pragma GCC pop_options
+#else
+bool BlockLdlt::factorizeSymmetricAvx512(const FeBlockStructure& s, double* x) {
+    return factorizeSymmetric(s, x);
+}
+#endif
 
 bool BlockLdlt::factorizeGeneral(const FeBlockStructure& s) {
     // Upper blocks (rows: the earlier node) start as the transposes of the assembled lower ones.

@@ -56,11 +56,18 @@ public:
 
 private:
     bool factorizeSymmetric(const FeBlockStructure& s, double* forward);
+    /// The same with AVX-512 block kernels (one masked 8-wide vector per 6-row block column),
+    /// used when the CPU has AVX-512 (m_avx512; x86-64 GCC/Clang builds only).
+    bool factorizeSymmetricAvx512(const FeBlockStructure& s, double* forward);
     void backward(const FeBlockStructure& s, double* x) const;
     bool factorizeGeneral(const FeBlockStructure& s);
     void mask(const FeBlockStructure& s);
 
     bool m_nonSymmetric = false;
+    bool m_avx512 = false;
+    /// AVX-512 path: per neighbour of the pivot, its V and V D^-1 blocks with 8-row columns
+    /// (48 doubles each, 64-byte aligned inside the vector).
+    std::vector<double> m_scratch;
     std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_blocks;
     std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_upper; ///< LU: upper blocks
     std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_tmp;   ///< scaled V blocks

@@ -1,14 +1,16 @@
 // Runtime dispatch of the engine's hot kernels (element kernel, scatter, block factorisation and
-// solve): GCC/Clang function multi-versioning compiles each marked function twice, for x86-64-v3
-// (AVX2, FMA) and for the baseline, and picks one at load time (ifunc). The build stays portable;
-// on this project's machines the kernels run with 4-wide vectors and fused multiply-adds.
+// solve): GCC/Clang function multi-versioning compiles each marked function three times, for
+// x86-64-v4 (AVX-512: 32 vector registers, embedded broadcasts), x86-64-v3 (AVX2, FMA) and the
+// baseline, and picks one at load time (ifunc). The build stays portable; on this project's
+// machines the kernels run with 4-wide vectors and fused multiply-adds. (The block
+// factorisation also has an explicit AVX-512 path, block_ldlt.cpp.)
 // Define SPINELAB_NO_TARGET_CLONES to compile the baseline only.
 #pragma once
 
-#if defined(__x86_64__) && defined(__ELF__) && defined(__has_attribute) &&                       \
+#if defined(__x86_64__) && defined(__ELF__) && defined(__has_attribute) &&                         \
     !defined(SPINELAB_NO_TARGET_CLONES)
 #if __has_attribute(target_clones)
-#define SPINE_FE_HOT __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define SPINE_FE_HOT __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 #endif
 #ifndef SPINE_FE_HOT

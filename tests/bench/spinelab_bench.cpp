@@ -3,7 +3,8 @@
 // r 0.01 m, E 1e8 Pa, nu 0.4, 3 kg lumped, base fixed, 5 N tip force, implicit dt 1 ms) and for
 // the spine models built from the default template (40 N on T1, pelvis fixed).
 //
-//   spinelab-bench [SECONDS]           the table (per model SECONDS of each kind of step, default 1)
+//   spinelab-bench [SECONDS [FILTER]]  the table (SECONDS of each kind of step per model, default
+//                                      1; FILTER: only the rows whose name contains it)
 //   spinelab-bench --gbench [FLAGS]    the same steps as Google Benchmark benchmarks (FLAGS:
 //                                      --benchmark_filter=..., --benchmark_min_time=..., ...)
 //   spinelab-bench --phases MODEL      assembly / factorisation / solve cost of one implicit step
@@ -180,25 +181,25 @@ void row(const Case& c, double seconds) {
         s.explicitStep->initialize(s.explicitState, *s.ws);
         const Rate exp = stepsPerSecond([&] { s.explicit_(); }, seconds);
         std::printf("| %-34s | %6d | %6d | %10.0f | %10.0f | %10.0f | %10.0f | %10.3g |\n",
-                    c.name.c_str(), s.model->nodeCount(), s.model->freeDofCount(),
-                    imp.perCpuSecond, exp.perCpuSecond, imp.perWallSecond, exp.perWallSecond,
-                    s.explicitDt);
+                    c.name.c_str(), s.model->nodeCount(), s.model->freeDofCount(), imp.perCpuSecond,
+                    exp.perCpuSecond, imp.perWallSecond, exp.perWallSecond, s.explicitDt);
     } catch (const FeModelError& e) {
         std::printf("| %s: refused by compile: %.80s\n", c.name.c_str(), e.what());
     }
     std::fflush(stdout);
 }
 
-int table(double seconds) {
+int table(double seconds, const std::string& filter) {
     std::printf("| %-34s | %6s | %6s | %10s | %10s | %10s | %10s | %10s |\n", "model", "nodes",
                 "DOFs", "implicit/s", "explicit/s", "impl. wall", "expl. wall", "explicit dt");
-    std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(36, '-').c_str(),
-                std::string(8, '-').c_str(), std::string(8, '-').c_str(),
-                std::string(12, '-').c_str(), std::string(12, '-').c_str(),
-                std::string(12, '-').c_str(), std::string(12, '-').c_str(),
-                std::string(12, '-').c_str());
+    std::printf(
+        "|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(36, '-').c_str(), std::string(8, '-').c_str(),
+        std::string(8, '-').c_str(), std::string(12, '-').c_str(), std::string(12, '-').c_str(),
+        std::string(12, '-').c_str(), std::string(12, '-').c_str(), std::string(12, '-').c_str());
     for (const Case& c : cases()) {
-        row(c, seconds);
+        if (c.name.find(filter) != std::string::npos) {
+            row(c, seconds);
+        }
     }
     std::printf("(steps per CPU second of the benchmark thread; 'wall': per wall-clock second)\n");
     return 0;
@@ -241,8 +242,8 @@ int phases(const std::string& which) {
     FeState s = FeState::initial(*model, 1.0);
     FeAssembler::Options opt;
     opt.massFactor = 4e6; // dt = 1 ms
-    const double ta = stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, opt); }, 0.5)
-                          .perCpuSecond;
+    const double ta =
+        stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, opt); }, 0.5).perCpuSecond;
     const double tf = stepsPerSecond(
                           [&] {
                               FeAssembler::assemble(*model, s, ws, opt);
@@ -277,23 +278,21 @@ int gbench(int argc, char** argv) {
             }
             return *steppers[i];
         };
-        benchmark::RegisterBenchmark(("implicit/" + c.name).c_str(),
-                                     [get](benchmark::State& st) {
-                                         Stepper& s = get();
-                                         for (auto _ : st) {
-                                             s.implicit();
-                                         }
-                                         st.counters["nodes"] = s.model->nodeCount();
-                                     });
-        benchmark::RegisterBenchmark(("explicit/" + c.name).c_str(),
-                                     [get](benchmark::State& st) {
-                                         Stepper& s = get();
-                                         s.explicitStep->initialize(s.explicitState, *s.ws);
-                                         for (auto _ : st) {
-                                             s.explicit_();
-                                         }
-                                         st.counters["nodes"] = s.model->nodeCount();
-                                     });
+        benchmark::RegisterBenchmark(("implicit/" + c.name).c_str(), [get](benchmark::State& st) {
+            Stepper& s = get();
+            for (auto _ : st) {
+                s.implicit();
+            }
+            st.counters["nodes"] = s.model->nodeCount();
+        });
+        benchmark::RegisterBenchmark(("explicit/" + c.name).c_str(), [get](benchmark::State& st) {
+            Stepper& s = get();
+            s.explicitStep->initialize(s.explicitState, *s.ws);
+            for (auto _ : st) {
+                s.explicit_();
+            }
+            st.counters["nodes"] = s.model->nodeCount();
+        });
     }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
@@ -307,7 +306,8 @@ int gbench(int argc, char** argv) {
 int main(int argc, char** argv) {
     const std::string first = argc > 1 ? argv[1] : "";
     if (argc >= 4 && first == "--profile") {
-        return profile(argv[2], std::stoi(argv[3]), argc >= 5 && std::string(argv[4]) == "explicit");
+        return profile(argv[2], std::stoi(argv[3]),
+                       argc >= 5 && std::string(argv[4]) == "explicit");
     }
     if (argc >= 3 && first == "--phases") {
         return phases(argv[2]);
@@ -321,5 +321,5 @@ int main(int argc, char** argv) {
         return 2;
 #endif
     }
-    return table(argc > 1 ? std::stod(argv[1]) : 1.0);
+    return table(argc > 1 ? std::stod(argv[1]) : 1.0, argc > 2 ? argv[2] : "");
 }

@@ -160,7 +160,8 @@ using simd::store4;
 using simd::V2;
 using simd::V4;
 
-// col[0..5] += [a0 a1 a2 b0 b1 b2] (two padded 3-blocks into one 6-row column).
+// col[0..5] += [a0 a1 a2 b0 b1 b2] (two padded 3-blocks into one 6-row column); = if First.
+template <bool First>
 SPINE_FE_INLINE void addColumn(double* col, V4 a, V4 b) {
 #if defined(__clang__)
     const V4 lo = __builtin_shufflevector(a, b, 0, 1, 2, 4);
@@ -169,8 +170,27 @@ SPINE_FE_INLINE void addColumn(double* col, V4 a, V4 b) {
     const V4 lo = __builtin_shuffle(a, b, V4i{0, 1, 2, 4});
 #endif
     const V2 hi = {b[1], b[2]};
-    store4(col, load4(col) + lo);
-    store2(col + 4, load2(col + 4) + hi);
+    if constexpr (First) {
+        store4(col, lo);
+        store2(col + 4, hi);
+    } else {
+        store4(col, load4(col) + lo);
+        store2(col + 4, load2(col + 4) + hi);
+    }
+}
+
+// The six columns of one node block: column j from (a[j], b[j]) for j < 3 and from (a[j], b[j])
+// of the rotation columns; stores on a first write, else adds.
+SPINE_FE_INLINE void addBlockColumns(double* blk, bool first, const V4 (&a)[6], const V4 (&b)[6]) {
+    if (first) {
+        for (int j = 0; j < 6; ++j) {
+            addColumn<true>(blk + 6 * j, a[j], b[j]);
+        }
+    } else {
+        for (int j = 0; j < 6; ++j) {
+            addColumn<false>(blk + 6 * j, a[j], b[j]);
+        }
+    }
 }
 
 // Scatters cK times the tangent of an element without offsets straight from the chord tangent's
@@ -180,33 +200,42 @@ SPINE_FE_INLINE void scatterChord(const BeamChordTangent& H, const FeElementBloc
                                   BlockLdlt& K) {
     const auto& c = H.c;
     const double m = -cK;
+    V4 a[6], b[6];
     if (eb.diag0 >= 0) {
-        double* b = K.block(eb.diag0);
         for (int j = 0; j < 3; ++j) {
-            addColumn(b + 6 * j, cK * load4(c[j][0]), m * load4(c[j][1]));
-            addColumn(b + 6 * (3 + j), m * load4(c[3 + j][0]), cK * load4(c[3 + j][1]));
+            a[j] = cK * load4(c[j][0]);
+            b[j] = m * load4(c[j][1]);
+            a[3 + j] = m * load4(c[3 + j][0]);
+            b[3 + j] = cK * load4(c[3 + j][1]);
         }
+        addBlockColumns(K.block(eb.diag0), eb.first0, a, b);
     }
     if (eb.diag1 >= 0) {
-        double* b = K.block(eb.diag1);
         for (int j = 0; j < 3; ++j) {
-            addColumn(b + 6 * j, cK * load4(c[j][0]), cK * load4(c[j][2]));
-            addColumn(b + 6 * (3 + j), cK * load4(c[6 + j][0]), cK * load4(c[6 + j][2]));
+            a[j] = cK * load4(c[j][0]);
+            b[j] = cK * load4(c[j][2]);
+            a[3 + j] = cK * load4(c[6 + j][0]);
+            b[3 + j] = cK * load4(c[6 + j][2]);
         }
+        addBlockColumns(K.block(eb.diag1), eb.first1, a, b);
     }
     if (eb.off >= 0) {
-        double* b = K.block(eb.off);
         if (eb.offRowsEnd1) {
             for (int j = 0; j < 3; ++j) {
-                addColumn(b + 6 * j, m * load4(c[j][0]), m * load4(c[j][2]));
-                addColumn(b + 6 * (3 + j), cK * load4(c[3 + j][0]), cK * load4(c[3 + j][2]));
+                a[j] = m * load4(c[j][0]);
+                b[j] = m * load4(c[j][2]);
+                a[3 + j] = cK * load4(c[3 + j][0]);
+                b[3 + j] = cK * load4(c[3 + j][2]);
             }
         } else {
             for (int j = 0; j < 3; ++j) {
-                addColumn(b + 6 * j, m * load4(c[j][0]), cK * load4(c[j][1]));
-                addColumn(b + 6 * (3 + j), m * load4(c[6 + j][0]), cK * load4(c[6 + j][1]));
+                a[j] = m * load4(c[j][0]);
+                b[j] = cK * load4(c[j][1]);
+                a[3 + j] = m * load4(c[6 + j][0]);
+                b[3 + j] = cK * load4(c[6 + j][1]);
             }
         }
+        addBlockColumns(K.block(eb.off), eb.firstOff, a, b);
     }
 }
 
@@ -255,6 +284,14 @@ SPINE_FE_HOT bool allFiniteDoubles(const double* __restrict x, std::size_t n) {
         a += x[i] * 0.0;
     }
     return a == 0.0;
+}
+
+SPINE_FE_INLINE void zeroBlock(double* b) {
+    const V4 z = {0, 0, 0, 0};
+#pragma GCC unroll 9
+    for (int i = 0; i < 36; i += 4) {
+        store4(b + i, z);
+    }
 }
 
 // Equal configurations (bitwise, as doubles).
@@ -416,8 +453,10 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
                                    bool tangent, double cK) {
     zeroDoubles(ws.fintElements.data(), static_cast<std::size_t>(ws.fintElements.size()));
     BlockLdlt& K = ws.blockSolver;
-    if (tangent) {
-        K.setZero();
+    if (tangent) { // the other blocks are stored into by their first writer
+        for (const int b : model.zeroBlocks) {
+            zeroBlock(K.block(b));
+        }
     }
     double strain = 0;
     double forceScale2 = 0;

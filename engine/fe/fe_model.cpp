@@ -420,6 +420,46 @@ void FeModel::build() {
             }
         }
     }
+    // First writes of the assembly (in its order: the batches lane by lane, then the trusses):
+    // a beam without offsets that first touches a block stores into it; every other block is
+    // zeroed before the assembly.
+    {
+        std::vector<char> touched(static_cast<std::size_t>(blocks.blockCount), 0);
+        zeroBlocks.clear();
+        auto touch = [&](int block, bool canStore, bool& first) {
+            first = false;
+            if (block < 0 || touched[static_cast<std::size_t>(block)]) {
+                return;
+            }
+            touched[static_cast<std::size_t>(block)] = 1;
+            if (canStore) {
+                first = true;
+            } else {
+                zeroBlocks.push_back(block);
+            }
+        };
+        for (const FeBeamBatch& batch : beamBatches) {
+            for (int l = 0; l < batch.count; ++l) {
+                const auto e = static_cast<std::size_t>(batch.beam[static_cast<std::size_t>(l)]);
+                FeElementBlocks& eb = beamBlocks[e];
+                const bool store = !beams[e].offset[0] && !beams[e].offset[1];
+                touch(eb.diag0, store, eb.first0);
+                touch(eb.diag1, store, eb.first1);
+                touch(eb.off, store, eb.firstOff);
+            }
+        }
+        for (FeElementBlocks& eb : trussBlocks) {
+            touch(eb.diag0, false, eb.first0);
+            touch(eb.diag1, false, eb.first1);
+            touch(eb.off, false, eb.firstOff);
+        }
+        for (int b = 0; b < blocks.blockCount; ++b) {
+            if (!touched[static_cast<std::size_t>(b)]) {
+                zeroBlocks.push_back(b);
+            }
+        }
+        std::sort(zeroBlocks.begin(), zeroBlocks.end());
+    }
     fixedDofs.clear();
     freeMask.assign(static_cast<std::size_t>(ndof), 1.0);
     for (int d = 0; d < ndof; ++d) {

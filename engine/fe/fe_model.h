@@ -54,6 +54,9 @@ struct FeElementBlocks {
     int diag1 = -1;          ///< diagonal block of end 1's node
     int off = -1;            ///< off-diagonal block of the two nodes, -1 if none
     bool offRowsEnd1 = true; ///< the off block's rows are end 1's node (else end 0's)
+    /// The assembler's first write to diag0 / diag1 / off (beams without offsets only): it
+    /// stores instead of adding, and the block is not zeroed first (FeModel::zeroBlocks).
+    bool first0 = false, first1 = false, firstOff = false;
 };
 
 /// The node-block structure of the tangent (one dense 6x6 block per node and per coupled node
@@ -152,6 +155,9 @@ public:
     FeBlockStructure blocks;
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
     std::vector<FeBeamBatch> beamBatches; ///< all beams, four at a time
+    /// Blocks the assembler zeroes before the elements are added: those not first written by a
+    /// beam without offsets (FeElementBlocks::first0..), e.g. the fill blocks.
+    std::vector<int> zeroBlocks;
     std::vector<int> fixedDofs;           ///< DOF numbers (6 n + k) of the fixed DOFs
     std::vector<double> freeMask;         ///< 6N: 1 for a free DOF, 0 for a fixed one
     std::vector<double> isotropicInertia; ///< per node: j if inertiaBody = j I, else -1

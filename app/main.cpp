@@ -202,6 +202,9 @@ int main(int argc, char* argv[]) {
     window.restoreSettings();
     window.show();
     // Unsaved work of a SpineLab that did not quit normally: offered once the window is up.
-    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
+    QTimer::singleShot(0, &window, [&window] {
+        window.offerRecovery();
+        window.showSurfaceProblems();
+    });
     return QApplication::exec();
 }

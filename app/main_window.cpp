@@ -91,9 +91,18 @@ MainWindow::MainWindow(const LoadedSpine& loaded, QWidget* parent) : QMainWindow
     statusBar()->addPermanentWidget(m_selectionLabel);
 
     const engine::SpineAnatomy& spine = m_document->anatomy();
+    m_view->setLevelSurfaces(m_document->levelSurfaces());
     m_view->setSpine(spine);
     m_tree->setSpine(spine);
     m_properties->setSpine(spine);
+    m_properties->setScannedSurfaces(scannedSurfaceSources());
+    // Scanned surfaces are drawn as soon as they change (before the spine is rebuilt when both do).
+    connect(m_document, &SpineDocument::surfacesChanged, this, [this] {
+        m_view->setLevelSurfaces(m_document->levelSurfaces());
+        const SpineSelection selection = m_properties->selection();
+        m_properties->setScannedSurfaces(scannedSurfaceSources());
+        m_properties->setSelection(selection);
+    });
     connect(m_document, &SpineDocument::specChanged, this, &MainWindow::onSpecChanged);
     connect(m_document, &SpineDocument::titleChanged, this, &MainWindow::updateTitle);
     connect(m_document, &SpineDocument::casesChanged, this, &MainWindow::onCasesChanged);
@@ -276,6 +285,29 @@ void MainWindow::openInteractively() {
         openFile(path);
 }
 
+std::map<std::string, QString> MainWindow::scannedSurfaceSources() const {
+    std::map<std::string, QString> out;
+    const auto drawn = m_document->levelSurfaces();
+    for (const engine::ScannedSurfaceRef& ref : m_document->project().scannedSurfaces) {
+        const QString file = QFileInfo(QString::fromStdString(ref.file.string())).fileName();
+        out[ref.level] = drawn.count(ref.level) != 0
+                             ? file
+                             : tr("%1 (file not readable: the template is drawn)").arg(file);
+    }
+    return out;
+}
+
+void MainWindow::showSurfaceProblems() {
+    const QStringList problems = m_document->surfaceProblems();
+    if (problems.isEmpty())
+        return;
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Scanned Surfaces Not Shown"),
+                                problems.join(QStringLiteral("\n\n")), QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("surfaceProblemsBox"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
 bool MainWindow::openFile(const QString& path) {
     QString error;
     QString notice;
@@ -288,6 +320,7 @@ bool MainWindow::openFile(const QString& path) {
     statusBar()->showMessage(notice.isEmpty() ? tr("Opened %1").arg(QDir::toNativeSeparators(path))
                                               : notice,
                              notice.isEmpty() ? 5000 : 15000);
+    showSurfaceProblems();
     return true;
 }
 
@@ -528,6 +561,7 @@ void MainWindow::select(SpineSelection selection) {
     m_tree->setSelection(selection);
     m_properties->setSelection(selection);
     updateSelectionStatus();
+    emit selectionChanged(selection);
 }
 
 void MainWindow::updateSelectionStatus() {

@@ -9,7 +9,9 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 class QAction;
@@ -93,6 +95,8 @@ public:
     /// The last error shown in a message box (empty if none yet).
     QString lastError() const { return m_lastError; }
 
+    /// Warns (non-modal) about scanned surfaces of the project that could not be drawn.
+    void showSurfaceProblems();
     /// Selects a level or disc everywhere (view, tree, properties, status bar).
     void select(widgets::SpineSelection selection);
 
@@ -112,6 +116,10 @@ public:
 
     /// The help text shown by Help > SpineLab Help (translated, rich text).
     static QString helpText();
+
+signals:
+    /// select() changed the selection (from the view, the tree or code).
+    void selectionChanged(spine::widgets::SpineSelection selection);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -153,6 +161,8 @@ private:
     void showAbout();
     void chooseLanguage(const QString& language);
     QString selectionName(widgets::SpineSelection selection) const;
+    /// Level -> file name of its scanned surface, for the properties panel.
+    std::map<std::string, QString> scannedSurfaceSources() const;
 
     SpineDocument* m_document = nullptr;
     QString m_lastError;

@@ -4,10 +4,12 @@
 #include "app/spine_document.h"
 #include "widgets/radiograph_panel.h"
 #include "widgets/scan_import_dialog.h"
+#include "widgets/spine_view.h"
 
 #include <QAction>
 #include <QDockWidget>
 #include <QMenu>
+#include <QStatusBar>
 
 namespace spine::app {
 
@@ -48,13 +50,63 @@ RadiographTools::RadiographTools(MainWindow* window) : QObject(window), m_window
     m_importScan->setStatusTip(tr("Register a scanned vertebra surface (STL, OBJ, PLY, OFF, …) "
                                   "onto a level and take its landmarks"));
     connect(m_importScan, &QAction::triggered, this, &RadiographTools::importScannedVertebra);
+    m_useTemplate = new QAction(tr("Use Template Surface"), this);
+    m_useTemplate->setObjectName(QStringLiteral("useTemplateSurfaceAction"));
+    m_useTemplate->setStatusTip(
+        tr("Draw the selected level with its template mesh again instead of its scanned surface"));
+    connect(m_useTemplate, &QAction::triggered, this, [this] { useTemplateSurfaceForSelection(); });
 
     if (QMenu* file = window->fileMenu()) {
         QAction* before = window->importInsertionPoint();
         file->insertAction(before, m_loadAp);
         file->insertAction(before, m_loadLateral);
         file->insertAction(before, m_importScan);
+        file->insertAction(before, m_useTemplate);
+        connect(file, &QMenu::aboutToShow, this, &RadiographTools::updateUseTemplateAction);
     }
+    connect(window, &MainWindow::selectionChanged, this, &RadiographTools::updateUseTemplateAction);
+    connect(window->document(), &SpineDocument::surfacesChanged, this,
+            &RadiographTools::updateUseTemplateAction);
+    updateUseTemplateAction();
+}
+
+void RadiographTools::updateUseTemplateAction() {
+    const widgets::SpineSelection s = m_window->view()->selection();
+    const engine::SpineAnatomy& spine = m_window->document()->anatomy();
+    const engine::ScannedSurfaceRef* ref = nullptr;
+    if (s.kind == widgets::SpineSelection::Kind::Level && s.index >= 0 &&
+        s.index < static_cast<int>(spine.vertebrae.size()))
+        ref = engine::findScannedSurface(m_window->document()->project(),
+                                         spine.vertebrae[static_cast<std::size_t>(s.index)].name);
+    m_useTemplate->setEnabled(ref != nullptr);
+    m_useTemplate->setText(
+        ref != nullptr ? tr("Use Template Surface for %1").arg(QString::fromStdString(ref->level))
+                       : tr("Use Template Surface"));
+}
+
+bool RadiographTools::useTemplateSurfaceForSelection() {
+    updateUseTemplateAction();
+    const widgets::SpineSelection s = m_window->view()->selection();
+    const engine::SpineAnatomy& spine = m_window->document()->anatomy();
+    if (s.kind != widgets::SpineSelection::Kind::Level || s.index < 0 ||
+        s.index >= static_cast<int>(spine.vertebrae.size())) {
+        m_window->statusBar()->showMessage(tr("Select a level drawn with a scanned surface first."),
+                                           6000);
+        return false;
+    }
+    const QString level =
+        QString::fromStdString(spine.vertebrae[static_cast<std::size_t>(s.index)].name);
+    QString error;
+    if (!m_window->document()->removeScannedSurface(level, &error)) {
+        m_window->statusBar()->showMessage(error, 6000);
+        return false;
+    }
+    m_window->statusBar()->showMessage(
+        tr("%1 is drawn with its template surface again (Edit ▸ Undo brings the scan back).")
+            .arg(level),
+        6000);
+    updateUseTemplateAction();
+    return true;
 }
 
 void RadiographTools::showPanel() {

@@ -28,9 +28,14 @@ public:
     QAction* loadApAction() const { return m_loadAp; }
     QAction* loadLateralAction() const { return m_loadLateral; }
     QAction* importScanAction() const { return m_importScan; }
+    QAction* useTemplateSurfaceAction() const { return m_useTemplate; }
 
     /// Opens the scanned-vertebra import dialog (File ▸ Import Scanned Vertebra…).
     void importScannedVertebra();
+    /// File ▸ Use Template Surface: the selected level goes back to its template mesh (one
+    /// undoable edit). Returns false, with a message in the status bar, if the selection is not a
+    /// level with a scanned surface.
+    bool useTemplateSurfaceForSelection();
     /// Shows and raises the Radiographs dock.
     void showPanel();
 
@@ -41,6 +46,9 @@ private:
     QAction* m_loadAp = nullptr;
     QAction* m_loadLateral = nullptr;
     QAction* m_importScan = nullptr;
+    QAction* m_useTemplate = nullptr;
+
+    void updateUseTemplateAction();
 };
 
 } // namespace spine::app

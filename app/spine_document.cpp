@@ -10,6 +10,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <utility>
@@ -40,6 +41,7 @@ SpineDocument::SpineDocument(engine::Project project, engine::SpineAnatomy anato
       m_filePath(std::move(filePath)), m_convertedFrom(std::move(convertedFrom)),
       m_undoStack(new QUndoStack(this)) {
     connect(m_undoStack, &QUndoStack::cleanChanged, this, &SpineDocument::titleChanged);
+    loadSurfaces(!m_filePath.isEmpty() ? QFileInfo(m_filePath).absolutePath() : QString());
 }
 
 SpineDocument::~SpineDocument() = default;
@@ -97,6 +99,104 @@ bool SpineDocument::submitEdit(const QString& text, const engine::SpineSpec& new
     return true;
 }
 
+bool SpineDocument::submitScannedSurface(const QString& text, const engine::SpineSpec& newSpec,
+                                         const engine::ScannedSurfaceRef& surface,
+                                         std::shared_ptr<const engine::TriMesh> meshLocal,
+                                         QString* error) {
+    auto refuse = [&](const QString& why) {
+        const QString message = tr("The change \"%1\" was refused: %2").arg(text, why);
+        if (error != nullptr)
+            *error = message;
+        emit editRefused(message);
+        return false;
+    };
+    if (!meshLocal || meshLocal->empty())
+        return refuse(tr("the scanned surface is empty."));
+    if (newSpec.indexOf(surface.level) < 0)
+        return refuse(
+            tr("%1 is not a level of this spine.").arg(QString::fromStdString(surface.level)));
+    engine::SpineAnatomy built;
+    try {
+        built = engine::buildSpine(newSpec);
+    } catch (const std::exception& e) {
+        return refuse(what(e));
+    }
+    m_surfaceMeshes[surfaceKey(surface)] = std::move(meshLocal);
+    engine::Project after = m_project;
+    after.spine = newSpec;
+    auto& refs = after.scannedSurfaces;
+    const auto same = std::find_if(refs.begin(), refs.end(),
+                                   [&](const auto& r) { return r.level == surface.level; });
+    if (same != refs.end())
+        *same = surface;
+    else
+        refs.push_back(surface);
+    m_undoStack->push(new SpecChangeCommand(this, text, {m_project, m_anatomy},
+                                            {std::move(after), std::move(built)}, QString()));
+    return true;
+}
+
+bool SpineDocument::removeScannedSurface(const QString& level, QString* error) {
+    engine::Project after = m_project;
+    auto& refs = after.scannedSurfaces;
+    const auto found = std::find_if(refs.begin(), refs.end(),
+                                    [&](const auto& r) { return r.level == level.toStdString(); });
+    if (found == refs.end()) {
+        if (error != nullptr)
+            *error = tr("%1 has no scanned surface.").arg(level);
+        return false;
+    }
+    refs.erase(found);
+    return submitProjectEdit(tr("Use template surface for %1").arg(level), after, QString(), error);
+}
+
+std::map<std::string, std::shared_ptr<const engine::TriMesh>> SpineDocument::levelSurfaces() const {
+    std::map<std::string, std::shared_ptr<const engine::TriMesh>> out;
+    for (const engine::ScannedSurfaceRef& ref : m_project.scannedSurfaces) {
+        const auto it = m_surfaceMeshes.find(surfaceKey(ref));
+        if (it != m_surfaceMeshes.end() && it->second)
+            out[ref.level] = it->second;
+    }
+    return out;
+}
+
+std::string SpineDocument::surfaceKey(const engine::ScannedSurfaceRef& ref) {
+    // Everything that decides the mesh: the file (by name and content) and its placement.
+    std::string key = ref.level + '\n' + ref.file.generic_string() + '\n' +
+                      std::to_string(ref.contentHash) + '/' + std::to_string(ref.fileBytes) + '/' +
+                      engine::unitsName(ref.units) + (ref.repaired ? "/r" : "/-");
+    char buf[40];
+    const auto put = [&](double x) {
+        std::snprintf(buf, sizeof buf, " %a", x);
+        key += buf;
+    };
+    for (int k = 0; k < 9; ++k)
+        put(ref.fileToLevel.rotation(k / 3, k % 3));
+    for (int k = 0; k < 3; ++k)
+        put(ref.fileToLevel.translation(k));
+    put(ref.fileToLevel.scale);
+    return key;
+}
+
+void SpineDocument::loadSurfaces(const QString& baseDir) {
+    m_surfaceProblems.clear();
+    for (const engine::ScannedSurfaceRef& ref : m_project.scannedSurfaces) {
+        const std::string key = surfaceKey(ref);
+        if (m_surfaceMeshes.count(key) != 0)
+            continue;
+        const engine::ScannedSurfaceLoad load = engine::loadScannedSurface(ref, toPath(baseDir));
+        if (load.ok()) {
+            m_surfaceMeshes[key] = load.meshLocal;
+            continue;
+        }
+        m_surfaceProblems << tr("%1. The template surface of %2 is drawn instead; the project "
+                                "keeps the reference (import the scan again, or File ▸ Use "
+                                "Template Surface).")
+                                 .arg(QString::fromStdString(load.message),
+                                      QString::fromStdString(ref.level));
+    }
+}
+
 bool SpineDocument::submitProjectEdit(const QString& text, const engine::Project& newProject,
                                       const QString& mergeKey, QString* error) {
     if (engine::specToJson(newProject.spine) != engine::specToJson(m_project.spine)) {
@@ -127,10 +227,13 @@ void SpineDocument::applyState(const engine::Project& project,
                                const engine::SpineAnatomy& anatomy) {
     const bool spineChanged =
         engine::specToJson(project.spine) != engine::specToJson(m_project.spine);
+    const bool surfaces = project.scannedSurfaces != m_project.scannedSurfaces;
     const int active = m_project.activeCase;
     m_project = project;
     // Selecting a case is not an edit: undo keeps the case the user is looking at.
     m_project.activeCase = clampCase(m_project, active);
+    if (surfaces)
+        emit surfacesChanged();
     if (spineChanged) {
         m_anatomy = anatomy;
         emit specChanged();
@@ -150,6 +253,12 @@ void SpineDocument::replaceAll(engine::Project project, engine::SpineAnatomy ana
     m_untrackedModified = false;
     m_undoStack->clear();
     m_undoStack->setClean();
+    m_surfaceMeshes.clear();
+    const QString base = !m_filePath.isEmpty()        ? QFileInfo(m_filePath).absolutePath()
+                         : !m_convertedFrom.isEmpty() ? QFileInfo(m_convertedFrom).absolutePath()
+                                                      : QString();
+    loadSurfaces(base);
+    emit surfacesChanged();
     emit specChanged();
     emit casesChanged();
     emit activeCaseChanged(m_project.activeCase);
@@ -195,6 +304,9 @@ bool SpineDocument::open(const QString& path, QString* error, QString* notice) {
         } else {
             replaceAll(std::move(project), std::move(anatomy), info.absoluteFilePath());
         }
+        if (notice != nullptr && !m_surfaceProblems.isEmpty())
+            *notice += (notice->isEmpty() ? QString() : QStringLiteral("\n\n")) +
+                       m_surfaceProblems.join(QStringLiteral("\n"));
         return true;
     } catch (const std::exception& e) {
         return fail(tr("\"%1\" could not be opened, and the file was left as it is: %2")

@@ -11,6 +11,11 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
+
+#include <map>
+#include <memory>
+#include <string>
 
 class QUndoStack;
 
@@ -33,6 +38,20 @@ public:
     const engine::SpineAnatomy& anatomy() const override { return m_anatomy; }
     bool submitEdit(const QString& text, const engine::SpineSpec& newSpec, const QString& mergeKey,
                     QString* error) override;
+    bool submitScannedSurface(const QString& text, const engine::SpineSpec& newSpec,
+                              const engine::ScannedSurfaceRef& surface,
+                              std::shared_ptr<const engine::TriMesh> meshLocal,
+                              QString* error) override;
+    /// Goes back to the template mesh for `level` (one undoable edit; the level's dimensions stay
+    /// as they are). False if the level has no scanned surface.
+    bool removeScannedSurface(const QString& level, QString* error);
+    /// The scanned surfaces to draw (level name -> mesh in its frame V): those of the project whose
+    /// file could be read. A reference whose file is missing or changed stays in the project (and
+    /// is saved) but has no mesh here; surfaceProblems() says why.
+    std::map<std::string, std::shared_ptr<const engine::TriMesh>> levelSurfaces() const;
+    /// Why stored scanned surfaces could not be shown when the project was opened (one translated
+    /// line each; empty if all were).
+    QStringList surfaceProblems() const { return m_surfaceProblems; }
 
     const engine::Project& project() const override { return m_project; }
     bool submitProjectEdit(const QString& text, const engine::Project& newProject,
@@ -88,6 +107,8 @@ signals:
     /// A new, opened or recovered project replaced the document (panels re-read its radiographs
     /// and side-bending angles).
     void documentReplaced();
+    /// The scanned surfaces changed (emitted before specChanged() when both did).
+    void surfacesChanged();
     /// The file path or modified state changed (for the window title).
     void titleChanged();
     /// An edit was refused; `message` says why (translated).
@@ -97,7 +118,15 @@ private:
     void replaceAll(engine::Project project, engine::SpineAnatomy anatomy, QString filePath,
                     QString convertedFrom = {});
 
+    /// Reads the meshes of every scanned surface of the project (files relative to `baseDir`).
+    void loadSurfaces(const QString& baseDir);
+    static std::string surfaceKey(const engine::ScannedSurfaceRef& ref);
+
     engine::Project m_project;
+    /// Meshes of scanned surfaces read or registered in this session, by surfaceKey (kept after
+    /// an undo so that redo shows the scan again without re-reading the file).
+    std::map<std::string, std::shared_ptr<const engine::TriMesh>> m_surfaceMeshes;
+    QStringList m_surfaceProblems;
     engine::SpineAnatomy m_anatomy;
     QString m_filePath;
     QString m_convertedFrom;          ///< the older file a converted document was read from

@@ -93,6 +93,11 @@ void PropertiesPanel::setSelection(SpineSelection selection) {
     rebuild();
 }
 
+void PropertiesPanel::setScannedSurfaces(std::map<std::string, QString> sources) {
+    m_scanSources = std::move(sources);
+    rebuild();
+}
+
 void PropertiesPanel::rebuild() {
     clear();
     auto section = [this](const QString& title) {
@@ -124,6 +129,13 @@ void PropertiesPanel::rebuild() {
             tr("Segment mass carried by this level"));
         row(id, tr("Body centre X / Y / Z (mm)"), point(v.X_WV.translation()),
             tr("Origin of the level frame in the world frame (X anterior, Y superior, Z right)"));
+        const auto scan = m_scanSources.find(v.name);
+        if (scan != m_scanSources.end())
+            row(id, tr("Surface"), tr("Scanned: %1").arg(scan->second),
+                tr("Drawn with the registered scan instead of the template mesh (File ▸ Use "
+                   "Template Surface goes back)"));
+        else
+            row(id, tr("Surface"), tr("Template (from the dimensions)"));
 
         QTreeWidgetItem* dims = section(tr("Dimensions"));
         for (const engine::DimensionParameter& p : engine::dimensionParameters()) {

@@ -7,6 +7,9 @@
 #include <QString>
 #include <QTreeWidget>
 
+#include <map>
+#include <string>
+
 namespace spine::widgets {
 
 /// Shows the selected level's identity, mass, body centre, dimensions (mm and degrees) and the
@@ -18,6 +21,9 @@ public:
 
     void setSpine(const engine::SpineAnatomy& spine);
     void setSelection(SpineSelection selection);
+    /// Levels drawn with a scanned surface: level name -> where it came from (shown as the level's
+    /// "Surface"; every other level shows the template).
+    void setScannedSurfaces(std::map<std::string, QString> sources);
     SpineSelection selection() const { return m_selection; }
 
     /// The shown properties as tab-separated text (for the clipboard); empty with no selection.
@@ -33,6 +39,7 @@ private:
 
     engine::SpineAnatomy m_spine;
     SpineSelection m_selection;
+    std::map<std::string, QString> m_scanSources;
 };
 
 } // namespace spine::widgets

@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -198,6 +199,7 @@ bool ScanImportDialog::readFile() {
     }
     m_import =
         engine::importSurfaceMesh(std::filesystem::path(path.toStdString()), options().import);
+    m_readFingerprint = engine::fileFingerprint(std::filesystem::path(path.toStdString()));
     const engine::MeshImportReport& r = m_import->report;
     if (r.fileTriangles > 0 || r.fileDiagonal > 0) {
         m_unitsLabel->setText(
@@ -256,6 +258,7 @@ bool ScanImportDialog::registerScan() {
         m_scanned = engine::scannedVertebraFromMesh(
             level, *m_import->mesh, engine::levelMesh(level, options().templateResolution),
             options());
+        m_scanned->importReport = m_import->report;
     } catch (const std::exception& e) {
         m_scanned.reset();
         fail(tr("Registration failed: %1").arg(QString::fromStdString(e.what())));
@@ -327,17 +330,42 @@ bool ScanImportDialog::apply() {
     if (i < 0)
         return false;
     spec.levels[static_cast<std::size_t>(i)].dims = m_dimensions->dims;
-    QString error;
-    if (!m_editor->submitEdit(
-            tr("Scanned %1 (%2)").arg(levelName, QFileInfo(m_file->text()).fileName()), spec,
-            QString(), &error)) {
-        fail(tr("The scan's dimensions could not be applied to %1: %2").arg(levelName, error));
+    const auto showError = [this] {
         m_registration->setText(m_registration->text() +
                                 QStringLiteral("<br><span style='color:#c0392b'><b>%1</b></span>")
                                     .arg(m_lastMessage.toHtmlEscaped()));
+    };
+    // The project keeps a reference to the file (with its fingerprint and the placement found), so
+    // that it can draw the same surface when it is opened again.
+    const QString file = QFileInfo(m_file->text().trimmed()).absoluteFilePath();
+    std::string refError;
+    std::optional<engine::ScannedSurfaceRef> ref = engine::scannedSurfaceRef(
+        levelName.toStdString(), std::filesystem::path(file.toStdString()), *m_scanned,
+        QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString(), &refError);
+    if (ref && (!m_readFingerprint || m_readFingerprint->bytes != ref->fileBytes ||
+                m_readFingerprint->hash != ref->contentHash)) {
+        ref.reset();
+        refError =
+            tr("the file changed after it was read: read and register it again").toStdString();
+    }
+    if (!ref) {
+        fail(tr("The scan could not be applied to %1: %2")
+                 .arg(levelName, QString::fromStdString(refError)));
+        showError();
         return false;
     }
-    m_lastMessage = tr("Applied the scan to %1 (Edit ▸ Undo reverts it).").arg(levelName);
+    QString error;
+    if (!m_editor->submitScannedSurface(
+            tr("Scanned %1 (%2)").arg(levelName, QFileInfo(m_file->text()).fileName()), spec, *ref,
+            std::make_shared<const engine::TriMesh>(m_scanned->meshLocal), &error)) {
+        fail(tr("The scan's dimensions could not be applied to %1: %2").arg(levelName, error));
+        showError();
+        return false;
+    }
+    m_lastMessage =
+        tr("Applied the scan to %1: its dimensions are the level's and the 3D view draws the "
+           "scanned surface (Edit ▸ Undo reverts it).")
+            .arg(levelName);
     return true;
 }
 

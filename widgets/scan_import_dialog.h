@@ -6,6 +6,7 @@
 #include "engine/io/mesh_import.h"
 #include "engine/io/mesh_import_level.h"
 #include "engine/io/scan_dimensions.h"
+#include "engine/io/scanned_surface.h"
 #include "widgets/spec_editor.h"
 
 #include <QDialog>
@@ -65,6 +66,7 @@ private:
     std::optional<engine::MeshImportResult> m_import;
     std::optional<engine::ScannedVertebra> m_scanned;
     std::optional<engine::ScanDimensions> m_dimensions;
+    std::optional<engine::FileFingerprint> m_readFingerprint; ///< of the file when it was read
     QString m_lastMessage;
 };
 

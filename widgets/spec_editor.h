@@ -5,8 +5,12 @@
 
 #include "engine/anatomy/spine_anatomy.h"
 #include "engine/anatomy/spine_spec.h"
+#include "engine/geometry/tri_mesh.h"
+#include "engine/io/scanned_surface.h"
 
 #include <QString>
+
+#include <memory>
 
 namespace spine::widgets {
 
@@ -23,6 +27,14 @@ public:
     /// nothing changes and false is returned with a translated reason in *error.
     virtual bool submitEdit(const QString& text, const engine::SpineSpec& newSpec,
                             const QString& mergeKey, QString* error) = 0;
+
+    /// Applies `newSpec` and draws `meshLocal` (a registered scan, in the level's frame V) for
+    /// `surface.level` instead of its template mesh, as one undoable edit called `text`; the
+    /// project keeps `surface` (the file reference) and saves it. False with *error if refused.
+    virtual bool submitScannedSurface(const QString& text, const engine::SpineSpec& newSpec,
+                                      const engine::ScannedSurfaceRef& surface,
+                                      std::shared_ptr<const engine::TriMesh> meshLocal,
+                                      QString* error) = 0;
 };
 
 } // namespace spine::widgets

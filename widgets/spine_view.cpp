@@ -502,6 +502,53 @@ void SpineView::clearScene() {
     m_hover = SpineSelection::none();
 }
 
+QString SpineView::levelLabelText(int level) const {
+    const engine::Vertebra& v = m_spine.vertebrae[static_cast<std::size_t>(level)];
+    const QString name =
+        v.region == engine::Region::Sacrum ? tr("Sacrum") : QString::fromStdString(v.name);
+    return showsScannedSurface(level) ? tr("%1 (scan)").arg(name) : name;
+}
+
+bool SpineView::showsScannedSurface(int level) const {
+    if (level < 0 || level >= static_cast<int>(m_spine.vertebrae.size()))
+        return false;
+    const auto it = m_levelSurfaces.find(m_spine.vertebrae[static_cast<std::size_t>(level)].name);
+    return it != m_levelSurfaces.end() && it->second != nullptr;
+}
+
+std::shared_ptr<const engine::TriMesh> SpineView::shownLevelMesh(int level) const {
+    const engine::SpineMeshes& meshes = m_meshCache.meshes();
+    if (level < 0 || level >= static_cast<int>(meshes.levels.size()))
+        return nullptr;
+    return meshes.levels[static_cast<std::size_t>(level)];
+}
+
+void SpineView::setLevelSurfaces(
+    std::map<std::string, std::shared_ptr<const engine::TriMesh>> surfaces) {
+    for (const auto& [name, mesh] : m_levelSurfaces)
+        if (surfaces.find(name) == surfaces.end())
+            m_meshCache.setLevelReplacement(name, nullptr);
+    for (const auto& [name, mesh] : surfaces)
+        m_meshCache.setLevelReplacement(name, mesh);
+    m_levelSurfaces = std::move(surfaces);
+    if (!hasSpine())
+        return;
+    // Only the levels whose surface changed get a new mesh; poses, colours, glyphs stay.
+    const engine::SpineMeshes& meshes = m_meshCache.update(m_spine);
+    for (int i : m_meshCache.regeneratedLevels()) {
+        const auto k = static_cast<std::size_t>(i);
+        if (k >= m_levelActors.size())
+            continue;
+        vtkPolyDataMapper::SafeDownCast(m_levelActors[k]->GetMapper())
+            ->SetInputData(toPolyData(*meshes.levels[k]));
+        if (k < m_labelActors.size() && m_labelActors[k])
+            m_labelActors[k]->SetInput(levelLabelText(i).toUtf8().constData());
+    }
+    if (!m_meshCache.regeneratedLevels().empty() && m_ghostVisible)
+        rebuildGhost();
+    requestRender();
+}
+
 void SpineView::setSpine(const engine::SpineAnatomy& spine, bool keepCamera) {
     const bool hadSpine = hasSpine();
     clearScene();
@@ -523,9 +570,7 @@ void SpineView::setSpine(const engine::SpineAnatomy& spine, bool keepCamera) {
         vtkSmartPointer<vtkTextActor> label;
         if (v.region != engine::Region::Pelvis) {
             label = vtkSmartPointer<vtkTextActor>::New();
-            const QString text =
-                v.region == engine::Region::Sacrum ? tr("Sacrum") : QString::fromStdString(v.name);
-            label->SetInput(text.toUtf8().constData());
+            label->SetInput(levelLabelText(static_cast<int>(i)).toUtf8().constData());
             vtkTextProperty* tp = label->GetTextProperty();
             tp->SetFontSize(static_cast<int>(std::lround(13 * devicePixelRatioF())));
             tp->BoldOn();

@@ -16,6 +16,8 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <map>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -94,6 +96,15 @@ public:
     void setSpine(const engine::SpineAnatomy& spine, bool keepCamera = false);
     const engine::SpineAnatomy& spine() const { return m_spine; }
     bool hasSpine() const { return !m_levelActors.empty(); }
+
+    /// Draws a scanned surface (in the level's frame V, m) instead of the template mesh for each
+    /// level named in `surfaces` (absent or null: the template), now and for later spines; such a
+    /// level's name label reads "L4 (scan)".
+    void setLevelSurfaces(std::map<std::string, std::shared_ptr<const engine::TriMesh>> surfaces);
+    /// True if level `index` of the shown spine is drawn with a scanned surface.
+    bool showsScannedSurface(int level) const;
+    /// For tests: the mesh drawn for a level (in V), null if out of range.
+    std::shared_ptr<const engine::TriMesh> shownLevelMesh(int level) const;
 
     void setStandardView(StandardView view);
     std::optional<StandardView> lastStandardView() const { return m_lastView; }
@@ -213,6 +224,7 @@ private:
     void removeGlyphActors(std::vector<std::vector<vtkSmartPointer<vtkProp>>>& actors);
     void applyPoses();
     void rebuildGhost();
+    QString levelLabelText(int level) const;
     Eigen::Vector3d dragPoint(const QPointF& widgetPos) const;
     static void onGlyphRenderStart(vtkObject*, unsigned long, void* clientData, void*);
     static void onGlyphRenderEnd(vtkObject*, unsigned long, void* clientData, void*);
@@ -228,6 +240,7 @@ private:
 
     engine::SpineAnatomy m_spine;
     engine::SpineMeshCache m_meshCache;
+    std::map<std::string, std::shared_ptr<const engine::TriMesh>> m_levelSurfaces;
     std::vector<vtkSmartPointer<vtkActor>> m_levelActors;
     std::vector<vtkSmartPointer<vtkActor>> m_discActors;
     std::vector<vtkSmartPointer<vtkActor>> m_landmarkActors;

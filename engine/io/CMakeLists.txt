@@ -18,6 +18,7 @@ add_library(spine_io_mesh STATIC
     mesh_import_level.cpp
     mesh_repair.cpp
     scan_dimensions.cpp
+    scanned_surface.cpp
 )
 add_library(spine::io_mesh ALIAS spine_io_mesh)
 target_link_libraries(spine_io_mesh

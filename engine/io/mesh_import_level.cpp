@@ -2,6 +2,7 @@
 
 #include "engine/geometry/mesh_check.h"
 #include "engine/io/mesh_repair.h"
+#include "engine/io/scanned_surface.h"
 
 #include <cstdio>
 
@@ -51,21 +52,18 @@ ScannedVertebra scannedVertebraFromMesh(const Vertebra& level, const TriMesh& sc
     out.scaleToTemplate = T.scale;
     if (options.registration.estimateScale && options.keepScannedSize) {
         out.X_VS = T.rigidAbout(centroid(scan));
+        out.fileToLevel.rotation = out.X_VS.linear();
+        out.fileToLevel.translation = out.X_VS.translation();
     } else {
         out.X_VS = Eigen::Isometry3d::Identity();
         out.X_VS.linear() = T.rotation;
         out.X_VS.translation() = T.translation;
+        out.fileToLevel.rotation = T.rotation;
+        out.fileToLevel.translation = T.translation;
     }
-    if (options.registration.estimateScale && !options.keepScannedSize) {
-        out.meshLocal.triangles = scan.triangles;
-        for (const auto& p : scan.vertices)
-            out.meshLocal.vertices.push_back(T * p);
-        out.meshLocal.normals = vertexNormals(out.meshLocal);
-    } else {
-        out.meshLocal = scan.transformed(out.X_VS);
-        if (out.meshLocal.normals.size() != out.meshLocal.vertices.size())
-            out.meshLocal.normals = vertexNormals(out.meshLocal);
-    }
+    if (options.registration.estimateScale && !options.keepScannedSize)
+        out.fileToLevel.scale = T.scale;
+    out.meshLocal = placeScan(scan, out.fileToLevel);
 
     out.extracted = extractLandmarks(out.meshLocal, level, options.landmarks);
     out.vertebra.landmarksLocal = out.extracted.landmarks;

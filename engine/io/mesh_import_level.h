@@ -42,6 +42,9 @@ struct ScannedVertebra {
     ExtractedLandmarks extracted; ///< landmarks of the scan, in V
     Vertebra vertebra;            ///< copy of the level with the scan's landmarks/endplates
     Eigen::Isometry3d X_VS = Eigen::Isometry3d::Identity(); ///< scan (file, metres) -> V
+    /// The placement meshLocal was made with (X_VS, or the scaled fit when the scan is resized to
+    /// the template): placeScan(scan, fileToLevel) gives meshLocal again.
+    Similarity3d fileToLevel;
     double scaleToTemplate = 1; ///< the template's size / the scan's (1 unless estimated)
     std::array<double, 5> landmarkShift{}; ///< |extracted - template| of A-E (m)
     MeshImportReport importReport;

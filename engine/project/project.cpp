@@ -11,6 +11,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -111,6 +112,111 @@ SpineSpec templateSpec(const std::string& origin) {
 
 OJson spineJson(const SpineSpec& s) {
     return OJson::parse(specToJson(s));
+}
+
+std::string hex64(std::uint64_t v) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+OJson scannedSurfaceJson(const ScannedSurfaceRef& ref) {
+    OJson rotation = OJson::array();
+    for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 3; ++col) {
+            rotation.push_back(ref.fileToLevel.rotation(row, col));
+        }
+    }
+    const Eigen::Vector3d& t = ref.fileToLevel.translation;
+    OJson place = {{"rotation", rotation},
+                   {"translation_m", OJson::array({t.x(), t.y(), t.z()})},
+                   {"scale", ref.fileToLevel.scale}};
+    return {{"level", ref.level},
+            {"file", ref.file.generic_string()},
+            {"units", unitsName(ref.units)},
+            {"repaired", ref.repaired},
+            {"file_to_level", place},
+            {"file_bytes", ref.fileBytes},
+            {"content_fnv1a64", hex64(ref.contentHash)},
+            {"imported", ref.imported}};
+}
+
+std::vector<double> finiteNumbers(const ProjectReader& r, const Json& j, const std::string& field,
+                                  std::size_t n) {
+    if (!j.is_array() || j.size() != n) {
+        r.fail(field, "expected an array of " + std::to_string(n) + " numbers");
+    }
+    std::vector<double> out;
+    for (const Json& x : j) {
+        if (!x.is_number() || !std::isfinite(x.get<double>())) {
+            r.fail(field, "expected an array of " + std::to_string(n) + " finite numbers");
+        }
+        out.push_back(x.get<double>());
+    }
+    return out;
+}
+
+ScannedSurfaceRef readScannedSurface(const ProjectReader& r, const Json& j, const std::string& f) {
+    r.allowKeys(j, f,
+                {"level", "file", "units", "repaired", "file_to_level", "file_bytes",
+                 "content_fnv1a64", "imported"});
+    ScannedSurfaceRef ref;
+    ref.level = r.requiredString(j, "level", f);
+    ref.file = r.requiredString(j, "file", f);
+    if (ref.file.empty()) {
+        r.fail(f + ".file", "empty");
+    }
+    const std::string units = r.requiredString(j, "units", f);
+    const std::optional<MeshUnits> u = meshUnitsFromName(units);
+    if (!u) {
+        r.fail(f + ".units",
+               "expected metres, millimetres, centimetres or inches, got \"" + units + "\"");
+    }
+    ref.units = *u;
+    if (j.contains("repaired")) {
+        if (!j["repaired"].is_boolean()) {
+            r.fail(f + ".repaired", "expected true or false");
+        }
+        ref.repaired = j["repaired"].get<bool>();
+    }
+    if (!j.contains("file_to_level")) {
+        r.fail(f + ".file_to_level", "missing");
+    }
+    const Json& place = j["file_to_level"];
+    const std::string pf = f + ".file_to_level";
+    r.allowKeys(place, pf, {"rotation", "translation_m", "scale"});
+    if (!place.contains("rotation") || !place.contains("translation_m")) {
+        r.fail(pf, "expected \"rotation\" (9 numbers, row by row) and \"translation_m\"");
+    }
+    const std::vector<double> rot = finiteNumbers(r, place["rotation"], pf + ".rotation", 9);
+    for (int k = 0; k < 9; ++k) {
+        ref.fileToLevel.rotation(k / 3, k % 3) = rot[static_cast<std::size_t>(k)];
+    }
+    const Eigen::Matrix3d& R = ref.fileToLevel.rotation;
+    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0) {
+        r.fail(pf + ".rotation", "not a rotation (orthonormal, determinant +1)");
+    }
+    const std::vector<double> t =
+        finiteNumbers(r, place["translation_m"], pf + ".translation_m", 3);
+    ref.fileToLevel.translation = Eigen::Vector3d(t[0], t[1], t[2]);
+    if (place.contains("scale")) {
+        const Json& sc = place["scale"];
+        if (!sc.is_number() || !std::isfinite(sc.get<double>()) || sc.get<double>() <= 0) {
+            r.fail(pf + ".scale", "expected a positive number");
+        }
+        ref.fileToLevel.scale = sc.get<double>();
+    }
+    if (!j.contains("file_bytes") || !j["file_bytes"].is_number_unsigned()) {
+        r.fail(f + ".file_bytes", "expected the file's size in bytes");
+    }
+    ref.fileBytes = j["file_bytes"].get<std::uint64_t>();
+    const std::string hash = r.requiredString(j, "content_fnv1a64", f);
+    if (hash.size() != 16 || hash.find_first_not_of("0123456789abcdef") != std::string::npos) {
+        r.fail(f + ".content_fnv1a64", "expected 16 lower-case hexadecimal digits");
+    }
+    ref.contentHash = std::stoull(hash, nullptr, 16);
+    ref.imported = r.optionalString(j, "imported", f);
+    return ref;
 }
 
 } // namespace
@@ -217,6 +323,13 @@ std::string projectToJson(const Project& project) {
     if (!bending.empty()) {
         j["side_bending_cobb_rad"] = bending;
     }
+    if (!project.scannedSurfaces.empty()) {
+        OJson scans = OJson::array();
+        for (const ScannedSurfaceRef& ref : project.scannedSurfaces) {
+            scans.push_back(scannedSurfaceJson(ref));
+        }
+        j["scanned_surfaces"] = scans;
+    }
     return j.dump(2) + "\n";
 }
 
@@ -283,7 +396,7 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
     }
     r.allowKeys(j, "",
                 {"format", "version", "spine", "cases", "active_case", "snapshots", "sessions",
-                 "offline_results", "radiographs", "side_bending_cobb_rad"});
+                 "offline_results", "radiographs", "side_bending_cobb_rad", "scanned_surfaces"});
     const SpineSpec base = templateSpec(origin);
     Project p;
     if (!j.contains("spine")) {
@@ -383,8 +496,32 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
         getBending("main_thoracic", p.bending.mainThoracic);
         getBending("thoracolumbar_lumbar", p.bending.thoracolumbarLumbar);
     }
+    if (j.contains("scanned_surfaces")) {
+        const Json& a = r.array(j, "scanned_surfaces");
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            ScannedSurfaceRef ref = readScannedSurface(r, a[i], item("scanned_surfaces", i));
+            if (p.spine.indexOf(ref.level) < 0) {
+                r.fail(item("scanned_surfaces", i) + ".level",
+                       "\"" + ref.level + "\" is not a level of this spine");
+            }
+            if (findScannedSurface(p, ref.level) != nullptr) {
+                r.fail(item("scanned_surfaces", i) + ".level",
+                       ref.level + " has two scanned surfaces (at most one per level)");
+            }
+            p.scannedSurfaces.push_back(std::move(ref));
+        }
+    }
     in.fileVersion = version;
     return p;
+}
+
+const ScannedSurfaceRef* findScannedSurface(const Project& project, const std::string& level) {
+    for (const ScannedSurfaceRef& ref : project.scannedSurfaces) {
+        if (ref.level == level) {
+            return &ref;
+        }
+    }
+    return nullptr;
 }
 
 Project loadProject(const fs::path& file, ProjectLoadInfo* info) {
@@ -488,10 +625,6 @@ std::optional<int> findCase(const Project& project, const std::string& nameOrNum
         return n - 1;
     }
     return std::nullopt;
-}
-
-fs::path projectAutosavePath(const fs::path& projectFile) {
-    return projectFile.parent_path() / ("." + projectFile.filename().string() + ".autosave");
 }
 
 std::string utcTimestamp() {

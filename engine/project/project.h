@@ -13,6 +13,7 @@
 #include "engine/anatomy/spine_spec.h"
 #include "engine/fe/spine_case.h"
 #include "engine/io/radiograph_study.h"
+#include "engine/io/scanned_surface.h"
 
 #include <filesystem>
 #include <optional>
@@ -67,7 +68,13 @@ struct Project {
     RadiographStudy radiographs;
     /// Side-bending Cobb angles (rad) for the Lenke classification, when measured.
     BendingCobbs bending;
+    /// Levels shown with a scanned surface instead of their template mesh (at most one per level;
+    /// the files are referenced, not copied: loadScannedSurface re-reads them).
+    std::vector<ScannedSurfaceRef> scannedSurfaces;
 };
+
+/// The scanned surface reference of `level`, or nullptr.
+const ScannedSurfaceRef* findScannedSurface(const Project& project, const std::string& level);
 
 /// How a document was read.
 struct ProjectLoadInfo {
@@ -117,11 +124,6 @@ std::filesystem::path defaultCasesDirectory();
 /// A file name stem for a case's results: its output basename, else its name reduced to letters,
 /// digits, '-' and '_' (e.g. "t1_40_n_posterior-anterior"), else "case<number>".
 std::string caseResultsBasename(const SpineCase& c, int index);
-
-/// Where an autosave of `projectFile` goes: ".NAME.autosave" in the same directory (a project
-/// document, written with saveProject; loadProject reads it). Crash recovery: if it exists and is
-/// newer than the project file on the next start, offer it.
-std::filesystem::path projectAutosavePath(const std::filesystem::path& projectFile);
 
 /// The current time as ISO 8601 UTC ("2026-12-13T21:40:00Z"), for snapshots and sessions.
 std::string utcTimestamp();

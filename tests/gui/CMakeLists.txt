@@ -5,7 +5,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 set(SPINELAB_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 set(SPINELAB_GUI_BASELINES ${CMAKE_CURRENT_SOURCE_DIR}/baselines)
 # Each tool group adds its own test executable in a fragment (same pattern as below).
-foreach(_part cases results radiographs)
+foreach(_part cases results radiographs scanned)
     include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
 endforeach()
 

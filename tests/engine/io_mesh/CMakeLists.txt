@@ -6,6 +6,7 @@ add_executable(test_io_mesh
     test_mesh_import.cpp
     test_mesh_repair.cpp
     test_scan_dimensions.cpp
+    test_scanned_surface.cpp
     test_scanned_vertebra.cpp
 )
 target_link_libraries(test_io_mesh PRIVATE spine::io_mesh GTest::gtest_main)

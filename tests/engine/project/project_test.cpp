@@ -289,7 +289,6 @@ TEST_F(ProjectFiles, ShippedCasesComeFromTheCasesDirectory) {
 }
 
 TEST(Project, PathsNamesAndTimes) {
-    EXPECT_EQ(projectAutosavePath("/a/b/knee.slproj"), fs::path("/a/b/.knee.slproj.autosave"));
     EXPECT_EQ(resolveProjectPath("/a/b/knee.slproj", "s/1.rec"), fs::path("/a/b/s/1.rec"));
     EXPECT_EQ(resolveProjectPath("/a/b/knee.slproj", "/x/1.rec"), fs::path("/x/1.rec"));
     SpineCase c;
@@ -353,6 +352,79 @@ TEST(ProjectRadiographs, StudyAndSideBendingRoundTripExactly) {
         FAIL() << "accepted a text bending angle";
     } catch (const ProjectFileError& e) {
         EXPECT_NE(std::string(e.what()).find("side_bending_cobb_rad"), std::string::npos)
+            << e.what();
+    }
+}
+
+ScannedSurfaceRef scannedRef(const std::string& level) {
+    ScannedSurfaceRef ref;
+    ref.level = level;
+    ref.file = "/scans/patient 7/" + level + ".stl";
+    ref.units = MeshUnits::Millimetres;
+    ref.fileToLevel.rotation =
+        Eigen::AngleAxisd(0.123456789, Eigen::Vector3d(0.3, -0.8, 0.52).normalized())
+            .toRotationMatrix();
+    ref.fileToLevel.translation = Eigen::Vector3d(0.0123456789, -1.0 / 3.0 * 1e-2, 7.1e-4);
+    ref.fileBytes = 684084;
+    ref.contentHash = 0xfedcba9876543210ULL;
+    ref.imported = "2026-12-14T01:30:00Z";
+    return ref;
+}
+
+TEST(ProjectScannedSurfaces, RoundTripExactly) {
+    Project p = defaultProject();
+    p.scannedSurfaces.push_back(scannedRef("L4"));
+    p.scannedSurfaces.push_back(scannedRef("T8"));
+    p.scannedSurfaces.back().fileToLevel.scale = 1.0 / 1.07;
+    p.scannedSurfaces.back().units = MeshUnits::Metres;
+    p.scannedSurfaces.back().file = "scans/t8.ply";
+    const std::string text = projectToJson(p);
+    const Project back = projectFromJson(text, "scans.spinelab", {});
+    ASSERT_EQ(back.scannedSurfaces.size(), 2u);
+    EXPECT_TRUE(back.scannedSurfaces[0] == p.scannedSurfaces[0]);
+    EXPECT_TRUE(back.scannedSurfaces[1] == p.scannedSurfaces[1]);
+    EXPECT_EQ(projectToJson(back), text);
+    ASSERT_NE(findScannedSurface(back, "T8"), nullptr);
+    EXPECT_EQ(findScannedSurface(back, "T8")->file, fs::path("scans/t8.ply"));
+    EXPECT_EQ(findScannedSurface(back, "L5"), nullptr);
+    // A project without scans writes no key (older readers of version 1 open it).
+    EXPECT_EQ(projectToJson(defaultProject()).find("scanned_surfaces"), std::string::npos);
+}
+
+TEST(ProjectScannedSurfaces, BadReferencesAreRefusedNamingTheField) {
+    Project p = defaultProject();
+    p.scannedSurfaces.push_back(scannedRef("L4"));
+    const std::string text = projectToJson(p);
+    const auto refused = [&](const std::string& from, const std::string& to,
+                             const std::string& field) {
+        std::string bad = text;
+        const auto at = bad.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        bad.replace(at, from.size(), to);
+        try {
+            projectFromJson(bad, "scans.spinelab", {});
+            ADD_FAILURE() << "accepted " << to;
+        } catch (const ProjectFileError& e) {
+            EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+        }
+    };
+    refused("\"level\": \"L4\"", "\"level\": \"L9\"", "scanned_surfaces[0].level");
+    refused("\"units\": \"millimetres\"", "\"units\": \"furlongs\"", "scanned_surfaces[0].units");
+    refused("\"scale\": 1.0", "\"scale\": -2.0", "scanned_surfaces[0].file_to_level.scale");
+    refused("\"content_fnv1a64\": \"fedcba9876543210\"", "\"content_fnv1a64\": \"xyz\"",
+            "scanned_surfaces[0].content_fnv1a64");
+    refused("\"file_bytes\": 684084", "\"file_bytes\": -3", "scanned_surfaces[0].file_bytes");
+    refused("\"rotation\": [", "\"rotation\": [2.0, ", "file_to_level.rotation");
+    refused("\"repaired\": true", "\"repaired\": true, \"colour\": 1",
+            "scanned_surfaces[0].colour");
+    // Two scans of one level.
+    Project twice = p;
+    twice.scannedSurfaces.push_back(scannedRef("L4"));
+    try {
+        projectFromJson(projectToJson(twice), "scans.spinelab", {});
+        ADD_FAILURE() << "accepted two scans of L4";
+    } catch (const ProjectFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("scanned_surfaces[1].level"), std::string::npos)
             << e.what();
     }
 }

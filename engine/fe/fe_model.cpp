@@ -512,18 +512,22 @@ void FeModel::buildBlockStructure() {
     for (const FeTruss& t : trusses) {
         couple(t.end[0].node, t.end[1].node);
     }
-    // Minimum-degree elimination (exact degrees with fill; ties: the highest node index, so that
-    // the chains of beam nodes inside the discs go before the vertebrae they join, and the chains
-    // are independent of each other).
+    // Minimum-degree elimination (exact degrees with fill; ties: alternately the highest and the
+    // lowest node index, so that the chains of beam nodes inside the discs go before the
+    // vertebrae they join, and the chains are independent of each other).
     const std::vector<std::set<int>> graph = adj;
     std::vector<char> done(nn, 0);
     for (std::size_t n = 0; n < nn; ++n) {
         done[n] = inSystem[n] ? 0 : 1;
     }
     std::vector<int> mdOrder;
-    for (;;) {
+    for (bool highest = true;; highest = !highest) {
+        // Ties alternate between the highest and the lowest node index: a chain of beams is
+        // eliminated from both ends at once (two independent halves meeting in the middle, same
+        // fill), which halves the dependency chain of its factorisation and solve.
         std::size_t best = nn;
-        for (std::size_t v = nn; v-- > 0;) {
+        for (std::size_t k = 0; k < nn; ++k) {
+            const std::size_t v = highest ? nn - 1 - k : k;
             if (!done[v] && (best == nn || adj[v].size() < adj[best].size())) {
                 best = v;
             }

@@ -260,8 +260,10 @@ int phases(const std::string& which) {
                           },
                           0.5)
                           .perCpuSecond;
-    std::printf("%s: assembly %.1f us, factorisation %.1f us, solve %.1f us (CPU time)\n",
-                which.c_str(), 1e6 / ta, 1e6 / tf - 1e6 / ta, 1e6 / ts);
+    std::printf("%s: assembly %.1f us, factorisation %.1f us, solve %.1f us (CPU time); %d "
+                "nodes in the system, %d blocks\n",
+                which.c_str(), 1e6 / ta, 1e6 / tf - 1e6 / ta, 1e6 / ts, model->blocks.positions,
+                model->blocks.blockCount);
     return 0;
 }
 

@@ -22,20 +22,10 @@ using test::CantileverParams;
 
 constexpr double kPi = std::numbers::pi;
 
-struct Solved {
-    std::shared_ptr<const FeModel> model;
-    FeState state;
-    FeSolveReport report;
-};
+using test::Solved;
 
-Solved solve(const FeModelSpec& spec, int increments = 10) {
-    auto model = FeModel::compile(spec);
-    FeState st = FeState::initial(*model, 0.0);
-    FeWorkspace ws(*model);
-    FeStaticOptions opt;
-    opt.increments = increments;
-    FeSolveReport r = FeStaticSolver::solve(*model, st, ws, 1.0, opt);
-    return {model, st, r};
+Solved solve(const FeModelSpec& spec, int increments) {
+    return test::solveStatic(spec, increments);
 }
 
 TEST(CantileverLinear, TipForceDeflectionAndRotationMatchEulerBernoulli) {

@@ -1,9 +1,14 @@
-// Small reference models for the FE tests.
+// Small reference models for the FE tests and the static solve they share.
 #pragma once
 
+#include "engine/fe/fe_model.h"
 #include "engine/fe/fe_model_spec.h"
+#include "engine/fe/fe_state.h"
+#include "engine/fe/fe_static_solver.h"
+#include "engine/fe/fe_workspace.h"
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -55,6 +60,26 @@ inline FeModelSpec cantilever(const CantileverParams& p) {
     c.fixed.fill(true);
     s.constraints.push_back(c);
     return s;
+}
+
+/// A model solved statically to load scale 1 from the reference configuration.
+struct Solved {
+    std::shared_ptr<const FeModel> model;
+    FeState state;
+    FeSolveReport report;
+};
+
+/// Static Newton solve in `increments` equal load steps (tolerance: the solver's, by default).
+inline Solved solveStatic(const FeModelSpec& spec, int increments,
+                          double tolerance = FeStaticOptions().tolerance) {
+    auto model = FeModel::compile(spec);
+    FeState st = FeState::initial(*model, 0.0);
+    FeWorkspace ws(*model);
+    FeStaticOptions opt;
+    opt.increments = increments;
+    opt.tolerance = tolerance;
+    FeSolveReport r = FeStaticSolver::solve(*model, st, ws, 1.0, opt);
+    return {model, st, r};
 }
 
 } // namespace spine::engine::test

@@ -26,21 +26,10 @@ using test::CantileverParams;
 
 constexpr double kPi = std::numbers::pi;
 
-struct Solved {
-    std::shared_ptr<const FeModel> model;
-    FeState state;
-    FeSolveReport report;
-};
+using test::Solved;
 
 Solved solve(const FeModelSpec& spec, int increments) {
-    auto model = FeModel::compile(spec);
-    FeState st = FeState::initial(*model, 0.0);
-    FeWorkspace ws(*model);
-    FeStaticOptions opt;
-    opt.increments = increments;
-    opt.tolerance = 1e-10;
-    FeSolveReport r = FeStaticSolver::solve(*model, st, ws, 1.0, opt);
-    return {model, st, r};
+    return test::solveStatic(spec, increments, 1e-10);
 }
 
 // r = fint - fext on the free DOFs (permuted free numbering).
@@ -149,7 +138,7 @@ TEST(FollowerLoads, NonSymmetricTangentMatchesFiniteDifferences) {
         fd.col(j) = (residual(*model, sp, ws) - residual(*model, sm, ws)) / (2 * h);
     }
     const double asym = (K - K.transpose()).norm();
-    EXPECT_GT(asym, 1e-3 * K.norm()); // the load stiffness is really non-symmetric here
+    EXPECT_GT(asym, 1e-3 * K.norm());       // the load stiffness is really non-symmetric here
     EXPECT_GT(asym, 1e3 * 1e-6 * K.norm()); // and far above the finite-difference tolerance
     EXPECT_LT((fd - K).norm(), 1e-6 * K.norm()) << "K\n" << K << "\nFD\n" << fd;
 }
@@ -183,8 +172,8 @@ TEST(FollowerLoads, EndFollowerMomentRollsTheCantileverIntoACircularArc) {
             EXPECT_NEAR((x - Eigen::Vector3d(0, R, 0)).norm(), R, 0.005 * R);
         }
     }
-    EXPECT_LE(iterations[0], 1.1 * iterations[1]) << "follower " << iterations[0] << ", dead "
-                                                    << iterations[1];
+    EXPECT_LE(iterations[0], 1.1 * iterations[1])
+        << "follower " << iterations[0] << ", dead " << iterations[1];
 }
 
 // A 3D follower moment (bending about both axes and torsion): its equilibrium is the one of the

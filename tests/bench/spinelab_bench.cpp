@@ -136,9 +136,35 @@ struct Stepper {
         explicitStep = std::make_unique<FeExplicitIntegrator>(*model, explicitDt);
         explicitStep->initialize(explicitState, *ws);
         implicitStep->initialize(implicitState, *ws); // the workspace is shared: redo
+        implicitStart = implicitState;
+        explicitStart = explicitState;
     }
-    void implicit() { implicitStep->step(implicitState, *ws); }
-    void explicit_() { explicitStep->step(explicitState, *ws); }
+    // Every kRestart steps the run starts again from the initial state (initialize() included in
+    // the timing: ~0.2 % of the steps' cost). With one Newton iteration per step and no damping
+    // the 473-node cantilever (0.19 m static tip deflection under 5 N) gains energy and blows up
+    // after ~4,000 implicit steps (sum |u| 19 m at 4,000 steps, 4e9 m at 5,000): without the
+    // restart a one-second run measured steps of a diverged state (huge rotations: sin/cos with
+    // argument reduction instead of the series).
+    static constexpr int kRestart = 1000;
+    int implicitSteps = 0, explicitSteps = 0;
+    FeState implicitStart, explicitStart;
+
+    void implicit() {
+        if (++implicitSteps == kRestart) {
+            implicitSteps = 0;
+            implicitState.assign(implicitStart);
+            implicitStep->initialize(implicitState, *ws);
+        }
+        implicitStep->step(implicitState, *ws);
+    }
+    void explicit_() {
+        if (++explicitSteps == kRestart) {
+            explicitSteps = 0;
+            explicitState.assign(explicitStart);
+            explicitStep->initialize(explicitState, *ws);
+        }
+        explicitStep->step(explicitState, *ws);
+    }
 };
 
 double threadSeconds() {

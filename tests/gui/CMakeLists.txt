@@ -4,6 +4,12 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 set(SPINELAB_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 set(SPINELAB_GUI_BASELINES ${CMAKE_CURRENT_SOURCE_DIR}/baselines)
+# The main-window fixture the GUI tests share (gui_test_window.h): the default spine, a window on it
+# per test, message boxes, file helpers, main(). The tool groups' fragments link it too.
+add_library(spinelab_gui_test_window STATIC gui_test_window.cpp gui_test_window.h)
+target_include_directories(spinelab_gui_test_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spinelab_gui_test_window PUBLIC spine::app Qt6::Test)
+spinelab_target_defaults(spinelab_gui_test_window)
 # Each tool group adds its own test executable in a fragment (same pattern as below).
 foreach(_part cases results radiographs scanned)
     include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
@@ -15,7 +21,7 @@ add_executable(spinelab_gui_tests
     test_spine_gui.cpp
 )
 set_target_properties(spinelab_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(spinelab_gui_tests PRIVATE spine::app Qt6::Test)
+target_link_libraries(spinelab_gui_tests PRIVATE spinelab_gui_test_window)
 target_compile_definitions(spinelab_gui_tests PRIVATE
     SPINELAB_GUI_BASELINES="${SPINELAB_GUI_BASELINES}")
 spinelab_target_defaults(spinelab_gui_tests)
@@ -36,7 +42,7 @@ endforeach()
 # Patient template customisation (issue 3): document, undo, dimension table, patient panel, files.
 add_executable(spinelab_customisation_tests test_customisation_gui.cpp)
 set_target_properties(spinelab_customisation_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(spinelab_customisation_tests PRIVATE spine::app Qt6::Test)
+target_link_libraries(spinelab_customisation_tests PRIVATE spinelab_gui_test_window)
 spinelab_target_defaults(spinelab_customisation_tests)
 foreach(_case
         dimensionEditChangesSpineAndView impossibleDimensionRefused undoRedoRestoresExactly

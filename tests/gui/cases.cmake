@@ -1,7 +1,7 @@
 # Load cases, projects, solving, autosave and recovery (issue 4).
 add_executable(spinelab_cases_tests test_cases_gui.cpp)
 set_target_properties(spinelab_cases_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(spinelab_cases_tests PRIVATE spine::app Qt6::Test)
+target_link_libraries(spinelab_cases_tests PRIVATE spinelab_gui_test_window)
 spinelab_target_defaults(spinelab_cases_tests)
 foreach(_case
         shippedCasesAndPresets underConstrainedCaseIsExplainedNotSolved buildSolveUndoSaveReopen

@@ -9,7 +9,7 @@ set_target_properties(spinelab_radiograph_tests PROPERTIES AUTOMOC ON)
 target_include_directories(spinelab_radiograph_tests PRIVATE
     ${PROJECT_SOURCE_DIR}/tests/engine/io_radiograph)
 target_include_directories(spinelab_radiograph_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(spinelab_radiograph_tests PRIVATE spine::app Qt6::Test ${OpenCV_LIBS})
+target_link_libraries(spinelab_radiograph_tests PRIVATE spinelab_gui_test_window ${OpenCV_LIBS})
 spinelab_target_defaults(spinelab_radiograph_tests)
 foreach(_case
         toolsAddMenuActionsAndDock markedRadiographsGiveKnownCobbAndFit

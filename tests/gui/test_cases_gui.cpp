@@ -9,8 +9,8 @@
 #include "engine/anatomy/template_data.h"
 #include "engine/fe/case_validation.h"
 #include "engine/project/project.h"
+#include "gui_test_window.h"
 #include "widgets/case_panel.h"
-#include "widgets/gl_check.h"
 #include "widgets/patient_panel.h"
 #include "widgets/results_panel.h"
 #include "widgets/results_table_model.h"
@@ -18,18 +18,14 @@
 
 #include <QAbstractItemView>
 #include <QAbstractSpinBox>
-#include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QStandardPaths>
 #include <QTableView>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
@@ -37,39 +33,17 @@
 #include <QUuid>
 
 #include <cmath>
-#include <memory>
 #include <optional>
 
 using spine::app::MainWindow;
+using spine::tests::closeMessageBoxes;
+using spine::tests::readFile;
+using spine::tests::writeFile;
 using spine::widgets::CasePanel;
 using spine::widgets::ConstraintPreset;
 using spine::widgets::LoadTableModel;
 
-namespace {
-
-void closeMessageBoxes() {
-    for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w))
-            box->done(QMessageBox::Cancel);
-}
-
-QByteArray readAll(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-bool writeAll(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        return false;
-    return f.write(bytes) == bytes.size();
-}
-
-} // namespace
-
-class CasesGuiTest : public QObject {
+class CasesGuiTest : public QObject, public spine::tests::MainWindowTest {
     Q_OBJECT
 private slots:
     void initTestCase();
@@ -98,33 +72,18 @@ private:
         return QTest::qWaitFor([this] { return !m_window->solveRunner()->isRunning(); }, 120000);
     }
     void newEmptyCase();
-
-    std::optional<spine::app::LoadedSpine> m_spine;
-    std::unique_ptr<MainWindow> m_window;
-    QTemporaryDir m_tmp;
 };
 
 void CasesGuiTest::initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QString error;
-    m_spine = spine::app::loadSpine(QString(), &error);
-    QVERIFY2(m_spine.has_value(), qPrintable(error));
-    QVERIFY2(spine::widgets::checkOpenGL().isEmpty(), qPrintable(spine::widgets::checkOpenGL()));
-    QVERIFY(m_tmp.isValid());
+    initMainWindowTests();
 }
 
 void CasesGuiTest::init() {
-    m_window = std::make_unique<MainWindow>(*m_spine);
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    openMainWindow(Wait::Exposed);
 }
 
 void CasesGuiTest::cleanup() {
-    closeMessageBoxes();
-    if (m_window)
-        m_window->solveRunner()->wait(-1);
-    m_window.reset();
+    closeMainWindow();
 }
 
 void CasesGuiTest::newEmptyCase() {
@@ -360,7 +319,7 @@ void CasesGuiTest::olderSpineFileIsConverted() {
     spec.sagittal.thoracicKyphosis += 0.05;
     const QString path = m_tmp.filePath(QStringLiteral("old_spine.json"));
     spine::engine::saveSpecJson(std::filesystem::path(path.toStdString()), spec);
-    const QByteArray before = readAll(path);
+    const QByteArray before = readFile(path);
     QVERIFY(m_window->openFile(path));
     QVERIFY(doc()->filePath().isEmpty()); // Save asks for a new name
     QVERIFY(doc()->displayName().contains(QStringLiteral("old_spine")));
@@ -369,7 +328,7 @@ void CasesGuiTest::olderSpineFileIsConverted() {
     QCOMPARE(doc()->project().cases.size(), spine::engine::defaultLoadCases().size());
     const QString converted = m_tmp.filePath(QStringLiteral("old_spine.spinelab"));
     QVERIFY(m_window->saveFileAs(converted));
-    QCOMPARE(readAll(path), before);
+    QCOMPARE(readFile(path), before);
     spine::engine::ProjectLoadInfo info;
     spine::engine::loadProject(std::filesystem::path(converted.toStdString()), &info);
     QVERIFY(!info.migrated);
@@ -399,12 +358,12 @@ void CasesGuiTest::brokenFilesRefusedAndUntouched() {
     };
     for (const Bad& bad : bads) {
         const QString path = m_tmp.filePath(QString::fromLatin1(bad.name));
-        QVERIFY(writeAll(path, bad.bytes));
+        QVERIFY(writeFile(path, bad.bytes));
         QVERIFY2(!m_window->openFile(path), bad.name);
         QVERIFY2(m_window->lastError().contains(bad.expect, Qt::CaseInsensitive),
                  qPrintable(m_window->lastError()));
         QVERIFY(m_window->lastError().contains(QString::fromLatin1(bad.name)));
-        QCOMPARE(readAll(path), bad.bytes);
+        QCOMPARE(readFile(path), bad.bytes);
         QCOMPARE(spine::engine::projectToJson(doc()->project()), before);
         closeMessageBoxes();
     }
@@ -495,7 +454,7 @@ void CasesGuiTest::snapshotsRestoreTheSpine() {
 }
 
 void CasesGuiTest::pickedSurfacePointSetsTheForcePoint() {
-    QVERIFY(QTest::qWaitFor([this] { return m_window->view()->isRenderingReady(); }, 20000));
+    QVERIFY(spine::tests::waitRendered(m_window->view()));
     doc()->setActiveCase(0); // T1 40 N posterior-anterior
     panel()->loadView()->selectRow(0);
     auto* pick = panel()->findChild<QPushButton*>(QStringLiteral("pickPointButton"));
@@ -559,11 +518,7 @@ void CasesGuiTest::sideBendingIsSavedWithTheProject() {
 }
 
 int main(int argc, char** argv) {
-    QApplication::setOrganizationName(QStringLiteral("SpineLabTests"));
-    QApplication::setApplicationName(QStringLiteral("spinelab_cases_tests"));
-    QApplication app(argc, argv);
-    CasesGuiTest test;
-    return QTest::qExec(&test, argc, argv);
+    return spine::tests::runGuiTests<CasesGuiTest>("spinelab_cases_tests", argc, argv);
 }
 
 #include "test_cases_gui.moc"

@@ -5,18 +5,17 @@
 #include "app/spine_loading.h"
 #include "engine/anatomy/measures.h"
 #include "engine/anatomy/spec_json.h"
+#include "gui_test_window.h"
 #include "widgets/clinical_measures_view.h"
 #include "widgets/coronal_curve_dialog.h"
 #include "widgets/dimension_table.h"
 #include "widgets/dimension_table_model.h"
-#include "widgets/gl_check.h"
 #include "widgets/patient_panel.h"
 #include "widgets/spine_view.h"
 
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -24,9 +23,7 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QStandardPaths>
 #include <QTableWidget>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
@@ -35,45 +32,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <numbers>
-#include <optional>
 
 using spine::app::MainWindow;
+using spine::tests::closeMessageBoxes;
+using spine::tests::openMessageBoxText;
+using spine::tests::readFile;
+using spine::tests::writeFile;
 using spine::widgets::DimensionTableModel;
 using spine::widgets::PatientPanel;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-QByteArray readAll(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-void writeFile(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(bytes);
-}
-
-/// Closes every message box that is open (refusals are shown without blocking).
-void closeMessageBoxes() {
-    for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w); box != nullptr && box->isVisible())
-            box->close();
-    QCoreApplication::processEvents();
-}
-
-QString openMessageBoxText() {
-    for (QWidget* w : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(w); box != nullptr && box->isVisible())
-            return box->text();
-    return {};
-}
 
 /// Same JSON structure and strings, numbers equal to 1e-12 relative. (spec_json writes mm and
 /// degrees and converts back to SI on reading, which can move a value by one unit in the last
@@ -133,7 +104,7 @@ std::string json(const MainWindow& w) {
 
 } // namespace
 
-class CustomisationGuiTest : public QObject {
+class CustomisationGuiTest : public QObject, public spine::tests::MainWindowTest {
     Q_OBJECT
 
 private slots:
@@ -152,32 +123,18 @@ private slots:
 
 private:
     QModelIndex cell(const char* level, const char* key) const;
-
-    std::optional<spine::app::LoadedSpine> m_spine;
-    std::unique_ptr<MainWindow> m_window;
-    QTemporaryDir m_tmp;
 };
 
 void CustomisationGuiTest::initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QString error;
-    m_spine = spine::app::loadSpine(QString(), &error);
-    QVERIFY2(m_spine.has_value(), qPrintable(error));
-    QVERIFY2(spine::widgets::checkOpenGL().isEmpty(), qPrintable(spine::widgets::checkOpenGL()));
-    QVERIFY(m_tmp.isValid());
+    initMainWindowTests();
 }
 
 void CustomisationGuiTest::init() {
-    m_window = std::make_unique<MainWindow>(*m_spine);
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    QVERIFY(QTest::qWaitFor([this] { return m_window->view()->isRenderingReady(); }, 20000));
+    openMainWindow(Wait::Rendered);
 }
 
 void CustomisationGuiTest::cleanup() {
-    closeMessageBoxes();
-    m_window.reset(); // no close event: nothing asks
+    closeMainWindow(); // no close event: nothing asks
 }
 
 QModelIndex CustomisationGuiTest::cell(const char* level, const char* key) const {
@@ -417,24 +374,24 @@ void CustomisationGuiTest::corruptFileRefusedAndUntouched() {
     const std::string spec0 = json(*m_window);
     const QString corrupt = m_tmp.filePath(QStringLiteral("corrupt.json"));
     const QByteArray bytes("{\"format\": \"spinelab-spine\", \"levels\": {\"L4\": [1, 2");
-    writeFile(corrupt, bytes);
+    QVERIFY(writeFile(corrupt, bytes));
     QVERIFY(!m_window->openFile(corrupt));
     QVERIFY2(m_window->lastError().contains(QStringLiteral("corrupt.json")),
              qPrintable(m_window->lastError()));
     QCOMPARE(openMessageBoxText(), m_window->lastError());
     closeMessageBoxes();
-    QCOMPARE(readAll(corrupt), bytes);
+    QCOMPARE(readFile(corrupt), bytes);
     QCOMPARE(json(*m_window), spec0);
     QVERIFY(m_window->document()->filePath().isEmpty());
 
     const QString newer = m_tmp.filePath(QStringLiteral("newer.json"));
     const QByteArray newerBytes("{\"format\": \"spinelab-spine\", \"version\": 99}\n");
-    writeFile(newer, newerBytes);
+    QVERIFY(writeFile(newer, newerBytes));
     QVERIFY(!m_window->openFile(newer));
     QVERIFY2(m_window->lastError().contains(QStringLiteral("version")),
              qPrintable(m_window->lastError()));
     closeMessageBoxes();
-    QCOMPARE(readAll(newer), newerBytes);
+    QCOMPARE(readFile(newer), newerBytes);
     QVERIFY(m_window->document()->filePath().isEmpty()); // Save cannot overwrite it
 }
 
@@ -471,12 +428,8 @@ void CustomisationGuiTest::quitWithUnsavedChangesAsks() {
 }
 
 int main(int argc, char** argv) {
-    spine::widgets::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("SpineLabTests"));
-    QApplication::setApplicationName(QStringLiteral("spinelab_customisation_tests"));
-    CustomisationGuiTest test;
-    return QTest::qExec(&test, argc, argv);
+    return spine::tests::runGuiTests<CustomisationGuiTest>("spinelab_customisation_tests", argc,
+                                                           argv);
 }
 
 #include "test_customisation_gui.moc"

@@ -5,7 +5,6 @@
 #include "app/main_window.h"
 #include "app/radiograph_tools.h"
 #include "app/spine_document.h"
-#include "app/spine_loading.h"
 #include "engine/anatomy/measures.h"
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/spine_builder.h"
@@ -15,14 +14,13 @@
 #include "engine/io/dicom_writer.h"
 #include "engine/io/radiograph_loader.h"
 #include "engine/io/radiograph_study.h"
+#include "gui_test_window.h"
 #include "synthetic_radiograph.h"
 #include "widgets/clinical_measures_view.h"
-#include "widgets/gl_check.h"
 #include "widgets/patient_panel.h"
 #include "widgets/radiograph_panel.h"
 #include "widgets/scan_import_dialog.h"
 
-#include <QApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -30,7 +28,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QPushButton>
-#include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -132,16 +129,12 @@ struct Window {
     RadiographPanel* panel = nullptr;
 };
 
-Window makeWindow() {
-    QString error;
-    const auto loaded = spine::app::loadSpine(QString(), &error);
+Window makeWindow(const spine::app::LoadedSpine& spine) {
     Window w;
-    w.window = std::make_unique<MainWindow>(*loaded);
+    w.window = spine::tests::showMainWindow(spine);
     w.tools = w.window->radiographTools(); // MainWindow creates its radiograph tools
     w.panel = w.tools->panel();
     w.panel->setMessageBoxesEnabled(false);
-    w.window->resize(1400, 900);
-    w.window->show();
     w.tools->showPanel();
     w.tools->dock()->resize(1500, 900);
     return w;
@@ -149,7 +142,7 @@ Window makeWindow() {
 
 } // namespace
 
-class RadiographGuiTest : public QObject {
+class RadiographGuiTest : public QObject, public spine::tests::MainWindowTest {
     Q_OBJECT
 private slots:
     void initTestCase();
@@ -163,12 +156,11 @@ private slots:
 };
 
 void RadiographGuiTest::initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QVERIFY2(spine::widgets::checkOpenGL().isEmpty(), qPrintable(spine::widgets::checkOpenGL()));
+    initMainWindowTests(); // the default spine, loaded once for every window
 }
 
 void RadiographGuiTest::toolsAddMenuActionsAndDock() {
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     const QList<QAction*> actions = w.window->fileMenu()->actions();
     const qsizetype scan = actions.indexOf(w.tools->importScanAction());
     const qsizetype ap = actions.indexOf(w.tools->loadApAction());
@@ -182,7 +174,7 @@ void RadiographGuiTest::toolsAddMenuActionsAndDock() {
 void RadiographGuiTest::markedRadiographsGiveKnownCobbAndFit() {
     QTemporaryDir dir;
     const Case c = makeCase(dir.path());
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     RadiographPanel* panel = w.panel;
     const std::string before = eng::specToJson(w.window->document()->spec());
     const int undoBefore = w.window->document()->undoStack()->count();
@@ -280,7 +272,7 @@ void RadiographGuiTest::markedRadiographsGiveKnownCobbAndFit() {
 void RadiographGuiTest::badInputsAreRefusedAndNothingIsLost() {
     QTemporaryDir dir;
     const Case c = makeCase(dir.path());
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     RadiographPanel* panel = w.panel;
     // Nothing loaded: fitting says what is missing.
     QVERIFY(!panel->fit());
@@ -340,7 +332,7 @@ void RadiographGuiTest::badInputsAreRefusedAndNothingIsLost() {
 void RadiographGuiTest::studySavesAndReloadsWithMarks() {
     QTemporaryDir dir;
     const Case c = makeCase(dir.path());
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     RadiographPanel* panel = w.panel;
     QVERIFY(panel->loadImage(Side::Coronal, c.apPath));
     QVERIFY(panel->loadImage(Side::Sagittal, c.latPath));
@@ -350,7 +342,7 @@ void RadiographGuiTest::studySavesAndReloadsWithMarks() {
     markLevels(panel, Side::Coronal, st::trueMarks(c.truth, {"T6", "T7", "T8"}, c.ap), 3);
     const std::string saved = eng::radiographStudyToJson(panel->study());
 
-    Window other = makeWindow();
+    Window other = makeWindow(*m_spine);
     QVERIFY(other.panel->setStudy(eng::radiographStudyFromJson(saved, "project")));
     QCOMPARE(eng::radiographStudyToJson(other.panel->study()), saved);
     QVERIFY(other.panel->imageView(Side::Coronal)->hasImage());
@@ -358,7 +350,7 @@ void RadiographGuiTest::studySavesAndReloadsWithMarks() {
              panel->cobbCurves(Side::Coronal).size());
     // The images moved away: the marks and calibration are kept, the reason is shown.
     QVERIFY(QFile::remove(c.apPath));
-    Window third = makeWindow();
+    Window third = makeWindow(*m_spine);
     QVERIFY(!third.panel->setStudy(eng::radiographStudyFromJson(saved, "project")));
     QCOMPARE(third.panel->study().coronal.marks.size(), std::size_t(3));
     QVERIFY(third.panel->study().coronal.calibrated());
@@ -367,7 +359,7 @@ void RadiographGuiTest::studySavesAndReloadsWithMarks() {
 
 void RadiographGuiTest::scannedVertebraImportAppliesOneUndoableEdit() {
     QTemporaryDir dir;
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     auto* doc = w.window->document();
     // The "scan": the template's L3 surface 8 % larger, moved and turned, written in millimetres.
     const eng::Vertebra& l3 = doc->anatomy().vertebra("L3");
@@ -411,7 +403,7 @@ void RadiographGuiTest::scannedVertebraImportAppliesOneUndoableEdit() {
 
 void RadiographGuiTest::scanImportRefusesBadFiles() {
     QTemporaryDir dir;
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     auto* doc = w.window->document();
     const std::string before = eng::specToJson(doc->spec());
     spine::widgets::ScanImportDialog dialog(doc, w.window.get());
@@ -449,7 +441,7 @@ void RadiographGuiTest::scanImportRefusesBadFiles() {
 
 void RadiographGuiTest::patientPanelShowsNormalRangesAndBending() {
     using PP = spine::widgets::PatientPanel;
-    Window w = makeWindow();
+    Window w = makeWindow(*m_spine);
     PP* panel = w.window->patientPanel();
     panel->setMessageBoxesEnabled(false);
     // Normal ranges beside the sagittal angles, with their sources in the tooltip.
@@ -494,11 +486,6 @@ void RadiographGuiTest::patientPanelShowsNormalRangesAndBending() {
 }
 
 int main(int argc, char** argv) {
-    spine::widgets::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("SpineLabTests"));
-    QApplication::setApplicationName(QStringLiteral("spinelab_radiograph_tests"));
-    RadiographGuiTest test;
-    return QTest::qExec(&test, argc, argv);
+    return spine::tests::runGuiTests<RadiographGuiTest>("spinelab_radiograph_tests", argc, argv);
 }
 #include "test_radiograph_gui.moc"

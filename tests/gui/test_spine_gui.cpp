@@ -5,7 +5,7 @@
 //   SPINELAB_UPDATE_BASELINES=1 xvfb-run -a -s "-screen 0 1600x1000x24" spinelab_gui_tests
 #include "app/main_window.h"
 #include "app/screenshot_mode.h"
-#include "app/spine_loading.h"
+#include "gui_test_window.h"
 #include "image_compare.h"
 #include "widgets/gl_check.h"
 #include "widgets/model_tree.h"
@@ -16,17 +16,12 @@
 #include <QDir>
 #include <QImageReader>
 #include <QMouseEvent>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QWheelEvent>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
-
-#include <memory>
-#include <optional>
 
 using spine::widgets::SpineSelection;
 using spine::widgets::SpineView;
@@ -41,13 +36,9 @@ const QSize kBaselineSize(800, 900);
 constexpr double kMaxMeanAbsDiff = 4.0;
 constexpr double kMaxFractionDiffering = 0.02;
 
-bool waitRendered(SpineView* view) {
-    return QTest::qWaitFor([view] { return view->isRenderingReady(); }, 20000);
-}
-
 } // namespace
 
-class SpineGuiTest : public QObject {
+class SpineGuiTest : public QObject, public spine::tests::MainWindowTest {
     Q_OBJECT
 
 private slots:
@@ -71,24 +62,11 @@ private slots:
 private:
     void compareBaseline(StandardView view);
     int levelIndex(const char* name) const;
-
-    std::optional<spine::app::LoadedSpine> m_spine;
-    std::unique_ptr<spine::app::MainWindow> m_window;
-    QTemporaryDir m_tmp;
 };
 
 void SpineGuiTest::initTestCase() {
-    QStandardPaths::setTestModeEnabled(true); // QSettings go to a test location
-    QString error;
-    m_spine = spine::app::loadSpine(QString(), &error);
-    QVERIFY2(m_spine.has_value(), qPrintable(error));
-    QVERIFY2(spine::widgets::checkOpenGL().isEmpty(), qPrintable(spine::widgets::checkOpenGL()));
-    m_window = std::make_unique<spine::app::MainWindow>(*m_spine);
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    QVERIFY(waitRendered(m_window->view()));
-    QVERIFY(m_tmp.isValid());
+    initMainWindowTests();          // QSettings go to a test location
+    openMainWindow(Wait::Rendered); // one window for all the tests
 }
 
 void SpineGuiTest::cleanupTestCase() {
@@ -371,12 +349,7 @@ void SpineGuiTest::openGlCheckExplainsOffscreen() {
 }
 
 int main(int argc, char** argv) {
-    spine::widgets::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("SpineLabTests"));
-    QApplication::setApplicationName(QStringLiteral("spinelab_gui_tests"));
-    SpineGuiTest test;
-    return QTest::qExec(&test, argc, argv);
+    return spine::tests::runGuiTests<SpineGuiTest>("spinelab_gui_tests", argc, argv);
 }
 
 #include "test_spine_gui.moc"

@@ -1,5 +1,5 @@
 // spinelab-cli customise and measure, run in-process and checked against the engine.
-#include "app/cli/cli_command.h"
+#include "cli_test_support.h"
 
 #include "engine/anatomy/measures.h"
 #include "engine/anatomy/spec_json.h"
@@ -10,35 +10,17 @@
 
 #include <filesystem>
 #include <numbers>
-#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace spine;
+using spine::tests::cli;
+using spine::tests::CliRun;
 
 namespace {
 
-struct CliRun {
-    int rc;
-    std::string out, err;
-};
-
-CliRun cli(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    const int rc = app::cli::runCli(args, {out, err});
-    return {rc, out.str(), err.str()};
-}
-
-class CliAnatomy : public ::testing::Test {
+class CliAnatomy : public tests::CliTestDirectory {
 protected:
-    void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("spinelab-cli-" +
-                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(m_dir);
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-    fs::path m_dir;
+    CliAnatomy() : CliTestDirectory("spinelab-cli-") {}
 };
 
 constexpr double kDeg = std::numbers::pi / 180.0;

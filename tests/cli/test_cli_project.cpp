@@ -1,7 +1,7 @@
 // spinelab-cli new-project, cases and run, in-process: `run` writes the same numbers as the
 // engine's solveSpineCase on caseForSolve of the same project, never overwrites without --force,
 // and refuses a case that validation finds wrong.
-#include "app/cli/cli_command.h"
+#include "cli_test_support.h"
 
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
@@ -18,30 +18,15 @@
 
 namespace fs = std::filesystem;
 using namespace spine;
+using spine::tests::cli;
+using spine::tests::CliRun;
+using spine::tests::readFile;
 
 namespace {
 
-struct CliRun {
-    int rc;
-    std::string out, err;
-};
-
-CliRun cli(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    const int rc = app::cli::runCli(args, {out, err});
-    return {rc, out.str(), err.str()};
-}
-
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::vector<std::vector<std::string>> csv(const fs::path& p) {
     std::vector<std::vector<std::string>> rows;
-    std::istringstream in(read(p));
+    std::istringstream in(readFile(p));
     std::string line;
     while (std::getline(in, line)) {
         std::vector<std::string> cells;
@@ -55,17 +40,9 @@ std::vector<std::vector<std::string>> csv(const fs::path& p) {
     return rows;
 }
 
-class CliProject : public ::testing::Test {
+class CliProject : public tests::CliTestDirectory {
 protected:
-    void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("spinelab-cli-project-" +
-                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(m_dir);
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
-    fs::path m_dir;
+    CliProject() : CliTestDirectory("spinelab-cli-project-") {}
 };
 
 } // namespace
@@ -78,11 +55,11 @@ TEST_F(CliProject, NewProjectWritesTheDefaultProjectAndRefusesToOverwrite) {
     const engine::Project d = engine::defaultProject();
     EXPECT_EQ(engine::projectToJson(p), engine::projectToJson(d));
 
-    const std::string before = read(file);
+    const std::string before = readFile(file);
     const CliRun again = cli({"new-project", file.string()});
     EXPECT_EQ(again.rc, 1);
     EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
-    EXPECT_EQ(read(file), before);
+    EXPECT_EQ(readFile(file), before);
 
     // With a patient's spine, and --force.
     engine::SpineSpec spine = engine::defaultSpineSpec();
@@ -165,21 +142,21 @@ TEST_F(CliProject, RunWritesTheEngineSolutionAndDoesNotOverwrite) {
             EXPECT_EQ(std::stod(row[9]), 1e3 * x.translation.z());
         }
     }
-    EXPECT_EQ(read(paths.json), engine::resultsToJson(c, o));
-    EXPECT_EQ(read(paths.discs), engine::discsToCsv(o));
-    EXPECT_EQ(read(paths.reactions), engine::reactionsToCsv(o));
-    EXPECT_EQ(read(paths.sweep), engine::sweepToCsv(c, o));
+    EXPECT_EQ(readFile(paths.json), engine::resultsToJson(c, o));
+    EXPECT_EQ(readFile(paths.discs), engine::discsToCsv(o));
+    EXPECT_EQ(readFile(paths.reactions), engine::reactionsToCsv(o));
+    EXPECT_EQ(readFile(paths.sweep), engine::sweepToCsv(c, o));
 
     // Again: refused, files untouched; with --force: written.
     std::ofstream(paths.discs, std::ios::trunc) << "mine";
     const CliRun again = cli({"run", file.string(), "--case", "2", "--output", out.string()});
     EXPECT_EQ(again.rc, 1);
     EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
-    EXPECT_EQ(read(paths.discs), "mine");
+    EXPECT_EQ(readFile(paths.discs), "mine");
     const CliRun forced = cli({"run", file.string(), "--case", "Prone patient, press on T12",
                                "--output", out.string(), "--force"});
     EXPECT_EQ(forced.rc, 0) << forced.err;
-    EXPECT_EQ(read(paths.discs), engine::discsToCsv(o));
+    EXPECT_EQ(readFile(paths.discs), engine::discsToCsv(o));
 }
 
 TEST_F(CliProject, RunSweepGivesTranslationVersusForce) {

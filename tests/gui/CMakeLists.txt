@@ -10,6 +10,21 @@ add_library(spinelab_gui_test_window STATIC gui_test_window.cpp gui_test_window.
 target_include_directories(spinelab_gui_test_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spinelab_gui_test_window PUBLIC spine::app Qt6::Test)
 spinelab_target_defaults(spinelab_gui_test_window)
+# One ctest entry per QTest function of `target` (the functions after the timeout), so failures
+# name what broke: gui.<group>.<function>, or gui.<function> where group is "". Under Xvfb; the
+# Xvfb tests take turns (see below).
+function(spinelab_add_gui_tests target group timeout)
+    foreach(_case IN LISTS ARGN)
+        if(group STREQUAL "")
+            set(_name gui.${_case})
+        else()
+            set(_name gui.${group}.${_case})
+        endif()
+        add_test(NAME ${_name} COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:${target}> ${_case})
+        set_tests_properties(${_name} PROPERTIES TIMEOUT ${timeout} LABELS gui
+            RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    endforeach()
+endfunction()
 # Each tool group adds its own test executable in a fragment (same pattern as below).
 foreach(_part cases results radiographs scanned)
     include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
@@ -26,33 +41,22 @@ target_compile_definitions(spinelab_gui_tests PRIVATE
     SPINELAB_GUI_BASELINES="${SPINELAB_GUI_BASELINES}")
 spinelab_target_defaults(spinelab_gui_tests)
 
-# One ctest entry per QTest function, so failures name what broke.
-foreach(_case
-        mainWindowRendersSpine
-        baselineAnterior baselineLeft baselinePosterior baselineSuperior
-        clickSelectsLevelInTree treeSelectionHighlightsInView discPickAndProperties
-        standardViewCameras mouseRotatesPansAndZooms screenshotWritesPng
-        settingsRestoreLayoutAndToggles openGlCheckExplainsOffscreen)
-    add_test(NAME gui.${_case}
-        COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_gui_tests> ${_case})
-    set_tests_properties(gui.${_case} PROPERTIES TIMEOUT 240 LABELS gui RESOURCE_LOCK xvfb
-        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endforeach()
+spinelab_add_gui_tests(spinelab_gui_tests "" 240
+    mainWindowRendersSpine
+    baselineAnterior baselineLeft baselinePosterior baselineSuperior
+    clickSelectsLevelInTree treeSelectionHighlightsInView discPickAndProperties
+    standardViewCameras mouseRotatesPansAndZooms screenshotWritesPng
+    settingsRestoreLayoutAndToggles openGlCheckExplainsOffscreen)
 
 # Patient template customisation (issue 3): document, undo, dimension table, patient panel, files.
 add_executable(spinelab_customisation_tests test_customisation_gui.cpp)
 set_target_properties(spinelab_customisation_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(spinelab_customisation_tests PRIVATE spinelab_gui_test_window)
 spinelab_target_defaults(spinelab_customisation_tests)
-foreach(_case
-        dimensionEditChangesSpineAndView impossibleDimensionRefused undoRedoRestoresExactly
-        coronalCurveThroughPanelIsMeasured sagittalRequestedAndMeasured
-        saveAndReopenGiveIdenticalSpec corruptFileRefusedAndUntouched quitWithUnsavedChangesAsks)
-    add_test(NAME gui.customisation.${_case}
-        COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_customisation_tests> ${_case})
-    set_tests_properties(gui.customisation.${_case} PROPERTIES TIMEOUT 240 LABELS gui
-        RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endforeach()
+spinelab_add_gui_tests(spinelab_customisation_tests customisation 240
+    dimensionEditChangesSpineAndView impossibleDimensionRefused undoRedoRestoresExactly
+    coronalCurveThroughPanelIsMeasured sagittalRequestedAndMeasured
+    saveAndReopenGiveIdenticalSpec corruptFileRefusedAndUntouched quitWithUnsavedChangesAsks)
 
 # The executables, as a user runs them.
 set(_shot ${CMAKE_CURRENT_BINARY_DIR}/cli_screenshot_left.png)

@@ -11,13 +11,8 @@ target_include_directories(spinelab_radiograph_tests PRIVATE
 target_include_directories(spinelab_radiograph_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(spinelab_radiograph_tests PRIVATE spinelab_gui_test_window ${OpenCV_LIBS})
 spinelab_target_defaults(spinelab_radiograph_tests)
-foreach(_case
-        toolsAddMenuActionsAndDock markedRadiographsGiveKnownCobbAndFit
-        badInputsAreRefusedAndNothingIsLost studySavesAndReloadsWithMarks
-        scannedVertebraImportAppliesOneUndoableEdit scanImportRefusesBadFiles
-        patientPanelShowsNormalRangesAndBending)
-    add_test(NAME gui.radiographs.${_case}
-        COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_radiograph_tests> ${_case})
-    set_tests_properties(gui.radiographs.${_case} PROPERTIES TIMEOUT 240 LABELS gui
-        RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endforeach()
+spinelab_add_gui_tests(spinelab_radiograph_tests radiographs 240
+    toolsAddMenuActionsAndDock markedRadiographsGiveKnownCobbAndFit
+    badInputsAreRefusedAndNothingIsLost studySavesAndReloadsWithMarks
+    scannedVertebraImportAppliesOneUndoableEdit scanImportRefusesBadFiles
+    patientPanelShowsNormalRangesAndBending)

@@ -8,15 +8,10 @@ target_compile_definitions(spinelab_results_tests PRIVATE
     SPINELAB_CASES_DIR="${PROJECT_SOURCE_DIR}/resources/cases"
     SPINELAB_SCREENS_DIR="${PROJECT_BINARY_DIR}/screens")
 spinelab_target_defaults(spinelab_results_tests)
-foreach(_case
-        deformedPosesPureTranslationAndRotation magnifiedPoseScalesMotion
-        tablesEqualEngineResults solveFailureShowsEngineMessage translationPlotOnePointPerFrame
-        discForcePlotAtCurrentFrame csvExportReadsBackAndRefusesOverwrite plotExportPngAndSvg
-        displayOptionsSignal overlaysOffByDefault deformedViewMovesLevelsAndGhost
-        colourByDisplacementAndScalarBar constraintAndLoadGlyphs loadArrowDragEmitsVector
-        loadArrowClickEmitsPicked screenshots)
-    add_test(NAME gui.results.${_case}
-        COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_results_tests> ${_case})
-    set_tests_properties(gui.results.${_case} PROPERTIES TIMEOUT 240 LABELS gui
-        RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endforeach()
+spinelab_add_gui_tests(spinelab_results_tests results 240
+    deformedPosesPureTranslationAndRotation magnifiedPoseScalesMotion
+    tablesEqualEngineResults solveFailureShowsEngineMessage translationPlotOnePointPerFrame
+    discForcePlotAtCurrentFrame csvExportReadsBackAndRefusesOverwrite plotExportPngAndSvg
+    displayOptionsSignal overlaysOffByDefault deformedViewMovesLevelsAndGhost
+    colourByDisplacementAndScalarBar constraintAndLoadGlyphs loadArrowDragEmitsVector
+    loadArrowClickEmitsPicked screenshots)

@@ -1,6 +1,7 @@
 #include "app/screenshot_mode.h"
 
 #include "app/main_window.h"
+#include "engine/io/scanned_surface.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -11,7 +12,10 @@
 #include <QWindow>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
+#include <string>
 
 namespace spine::app {
 
@@ -79,6 +83,20 @@ int runScreenshot(const LoadedSpine& loaded, const ScreenshotRequest& request, Q
     } else {
         standalone = std::make_unique<widgets::SpineView>();
         standalone->setWindowTitle(standardViewTitle(request.view));
+        // The project's scanned vertebrae, as the workstation draws them.
+        std::map<std::string, std::shared_ptr<const engine::TriMesh>> scans;
+        const QString base =
+            loaded.filePath.isEmpty() ? QString() : QFileInfo(loaded.filePath).absolutePath();
+        for (const engine::ScannedSurfaceRef& ref : loaded.project.scannedSurfaces) {
+            const engine::ScannedSurfaceLoad load =
+                engine::loadScannedSurface(ref, base.toStdString());
+            if (load.ok())
+                scans[ref.level] = load.meshLocal;
+            else
+                std::fprintf(stderr, "spinelab: %s; the template surface is drawn instead\n",
+                             load.message.c_str());
+        }
+        standalone->setLevelSurfaces(std::move(scans));
         standalone->setSpine(spine);
         standalone->show();
         const qreal dpr = standalone->devicePixelRatioF();

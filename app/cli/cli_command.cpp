@@ -6,6 +6,7 @@
 #include "app/cli/measure_command.h"
 #include "app/cli/project_command.h"
 #include "app/cli/solve_command.h"
+#include "app/cli/surfaces_command.h"
 
 #include <ostream>
 
@@ -36,6 +37,9 @@ const std::vector<CliCommand>& cliCommands() {
         {"run", "run PROJECT [--case C]",
          "validate, solve and write the results of a project's load case (--all: every case)",
          &runRun},
+        {"export-surfaces", "export-surfaces PROJECT -o DIR",
+         "write the patient's bone and disc surfaces (scans included) as STL/OBJ, world frame, mm",
+         &runExportSurfaces},
     };
     return commands;
 }

@@ -88,46 +88,33 @@ SPINE_FE_HOT void newmarkKinematics(const FeModel& model, const NewmarkCoefficie
     }
 }
 
-// In one pass over the nodes: the inertia M a + gyro, the mass-proportional damping ra M v (added
+// The inertia M a + gyro (lumped: FeModel::massDiagonal per DOF, the full J and its gyroscopic
+// moment only at the anisotropic nodes, ws.gyro6n), the mass-proportional damping ra M v (added
 // to dampNew, which holds the stiffness part or 0), the HHT residual
 // r = (1+al) (fext - fint - damp) - al (fext_n - fint_n - damp_n) - inertia (fixed DOFs 0), and
-// the norms of the residual and of the reference forces.
+// the norms of the residual and of the reference forces: one vector pass over the DOFs.
 SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCoefficients& c,
                                            const FeState& state, FeWorkspace& ws) {
-    const std::size_t nn = model.X0.size();
     const double* __restrict v = state.v.data();
     const double* __restrict a = state.a.data();
-    double* __restrict inertia = ws.work6n2.data(); // M a + gyro
+    double* __restrict gyro = ws.gyro6n.data();
     double* __restrict damp = ws.dampNew.data();
-    // Inertia and mass-proportional damping, per node.
-    for (std::size_t n = 0; n < nn; ++n) {
+    for (const int node : model.anisotropicNodes) {
+        const auto n = static_cast<std::size_t>(node);
         const std::size_t i = 6 * n;
-        const double m = model.mass[n];
-        const double j = model.isotropicInertia[n];
-        if (j >= 0) { // J = j I: no gyroscopic moment
-            for (int k = 0; k < 6; ++k) {
-                const double mk = k < 3 ? m : j;
-                inertia[i + k] = mk * a[i + k];
-                damp[i + k] += c.ra * mk * v[i + k];
-            }
-            continue;
-        }
-        for (int k = 0; k < 3; ++k) {
-            inertia[i + k] = m * a[i + k];
-            damp[i + k] += c.ra * m * v[i + k];
-        }
         const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
         const Vector3d w(v[i + 3], v[i + 4], v[i + 5]);
         const Vector3d al3(a[i + 3], a[i + 4], a[i + 5]);
         const Vector3d Jv = Jw * w;
         const Vector3d in = Jw * al3 + w.cross(Jv);
         for (int k = 0; k < 3; ++k) {
-            inertia[i + 3 + k] = in(k);
+            gyro[i + 3 + k] = in(k);
             damp[i + 3 + k] += c.ra * Jv(k);
         }
     }
-    // Residual and norms, four entries at a time (6N is a multiple of 4 or of 2: a 2-wide tail).
+    // Four entries at a time (6N is a multiple of 4 or of 2: a 2-wide tail).
     const double* mask = model.freeMask.data();
+    const double* md = model.massDiagonal.data();
     const double* fext = ws.fext.data();
     const double* fint = ws.fint.data();
     const double* fextP = ws.fextPrev.data();
@@ -136,17 +123,20 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
     double* r = ws.residual6n.data();
     const double al1 = 1 + c.al;
     const double al = c.al;
-    using simd::load2;
+    const double ra = c.ra;
     using simd::load4;
     simd::D4 r2 = {0, 0, 0, 0}, fe2 = r2, fi2 = r2, in2 = r2;
-    const std::size_t nq = 6 * nn;
+    const std::size_t nq = static_cast<std::size_t>(ws.residual6n.size());
     std::size_t q = 0;
     for (; q + 4 <= nq; q += 4) {
+        const simd::D4 m = load4(md + q);
         const simd::D4 fe = load4(fext + q);
         const simd::D4 fi = load4(fint + q);
-        const simd::D4 in = load4(inertia + q);
+        const simd::D4 in = m * load4(a + q) + load4(gyro + q);
+        const simd::D4 d = load4(damp + q) + (ra * m) * load4(v + q);
+        simd::store4(damp + q, d);
         const simd::D4 rq =
-            load4(mask + q) * (al1 * (fe - fi - load4(damp + q)) - in -
+            load4(mask + q) * (al1 * (fe - fi - d) - in -
                                al * (load4(fextP + q) - load4(fintP + q) - load4(dampP + q)));
         simd::store4(r + q, rq);
         r2 += rq * rq;
@@ -160,13 +150,15 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
     out.fint2 = (fi2[0] + fi2[1]) + (fi2[2] + fi2[3]);
     out.inertia2 = (in2[0] + in2[1]) + (in2[2] + in2[3]);
     for (; q < nq; ++q) {
-        const double rq = mask[q] * (al1 * (fext[q] - fint[q] - damp[q]) - inertia[q] -
+        const double in = md[q] * a[q] + gyro[q];
+        damp[q] += (ra * md[q]) * v[q];
+        const double rq = mask[q] * (al1 * (fext[q] - fint[q] - damp[q]) - in -
                                      al * (fextP[q] - fintP[q] - dampP[q]));
         r[q] = rq;
         out.r2 += rq * rq;
         out.fext2 += fext[q] * fext[q];
         out.fint2 += fint[q] * fint[q];
-        out.inertia2 += inertia[q] * inertia[q];
+        out.inertia2 += in * in;
     }
     return out;
 }

@@ -475,6 +475,18 @@ void FeModel::build() {
             isotropicInertia[n] = J(0, 0);
         }
     }
+    massDiagonal.assign(6 * nn, 0.0);
+    anisotropicNodes.clear();
+    for (std::size_t n = 0; n < nn; ++n) {
+        const double j = isotropicInertia[n];
+        for (std::size_t k = 0; k < 3; ++k) {
+            massDiagonal[6 * n + k] = mass[n];
+            massDiagonal[6 * n + 3 + k] = j >= 0 ? j : 0.0;
+        }
+        if (j < 0) {
+            anisotropicNodes.push_back(static_cast<int>(n));
+        }
+    }
     nonSymmetricTangent = !moments.empty();
     for (const FeForce& f : forces) {
         nonSymmetricTangent = nonSymmetricTangent || f.follower;

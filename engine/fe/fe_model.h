@@ -161,6 +161,10 @@ public:
     std::vector<int> fixedDofs;           ///< DOF numbers (6 n + k) of the fixed DOFs
     std::vector<double> freeMask;         ///< 6N: 1 for a free DOF, 0 for a fixed one
     std::vector<double> isotropicInertia; ///< per node: j if inertiaBody = j I, else -1
+    /// 6N: the lumped mass per DOF (m, m, m, j, j, j; 0 for the rotations of a node whose
+    /// inertia is not isotropic, which anisotropicNodes lists).
+    std::vector<double> massDiagonal;
+    std::vector<int> anisotropicNodes;
     /// True if the tangent has non-symmetric terms (the load stiffness of moments and of follower
     /// forces): the block solver then uses a block LU instead of the block LDL^T.
     bool nonSymmetricTangent = false;

@@ -17,7 +17,8 @@ FeWorkspace::FeWorkspace(const FeModel& model)
       fintPrev(Eigen::VectorXd::Zero(model.dofCount())),
       fextPrev(Eigen::VectorXd::Zero(model.dofCount())),
       dampPrev(Eigen::VectorXd::Zero(model.dofCount())),
-      dampNew(Eigen::VectorXd::Zero(model.dofCount())), backup(FeState::initial(model)),
+      dampNew(Eigen::VectorXd::Zero(model.dofCount())),
+      gyro6n(Eigen::VectorXd::Zero(model.dofCount())), backup(FeState::initial(model)),
       trial(FeState::initial(model)) {
     K.makeCompressed();
     blockSolver.allocate(model.blocks, model.nonSymmetricTangent);

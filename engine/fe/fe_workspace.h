@@ -27,23 +27,26 @@ struct FeWorkspace {
     /// The tangent as a scalar sparse upper triangle in the permuted free-DOF numbering; filled
     /// only on request (FeAssembler::Options::sparseTangent; checks and tests).
     FeModel::SparseMatrix K;
-    Eigen::VectorXd fint;      ///< 6N internal forces (elements + springs)
-    Eigen::VectorXd fext;      ///< 6N applied loads (scaled by loadScale)
+    Eigen::VectorXd fint;         ///< 6N internal forces (elements + springs)
+    Eigen::VectorXd fext;         ///< 6N applied loads (scaled by loadScale)
     Eigen::VectorXd fintElements; ///< 6N: the beams' and trusses' part of fint
-    Eigen::VectorXd rhs;       ///< free DOFs
-    Eigen::VectorXd delta;     ///< free DOFs
-    Eigen::VectorXd stepDelta; ///< free DOFs, increment over a time step
-    Eigen::VectorXd residual6n; ///< 6N residual (fixed DOFs 0), the block solver's right side
-    Eigen::VectorXd delta6n;    ///< 6N Newton correction (fixed DOFs 0)
-    Eigen::VectorXd step6n;     ///< 6N increment over a time step (fixed DOFs 0)
-    Eigen::VectorXd work6n;    ///< 6N scratch
-    Eigen::VectorXd work6n2;   ///< 6N scratch
-    Eigen::VectorXd fintPrev;  ///< 6N, internal forces at the start of the step (dynamics)
-    Eigen::VectorXd fextPrev;  ///< 6N
-    Eigen::VectorXd dampPrev;  ///< 6N, damping forces at the start of the step
-    Eigen::VectorXd dampNew;   ///< 6N, damping forces at the end of the step
-    FeState backup;            ///< rollback copy
-    FeState trial;             ///< line-search copy
+    Eigen::VectorXd rhs;          ///< free DOFs
+    Eigen::VectorXd delta;        ///< free DOFs
+    Eigen::VectorXd stepDelta;    ///< free DOFs, increment over a time step
+    Eigen::VectorXd residual6n;   ///< 6N residual (fixed DOFs 0), the block solver's right side
+    Eigen::VectorXd delta6n;      ///< 6N Newton correction (fixed DOFs 0)
+    Eigen::VectorXd step6n;       ///< 6N increment over a time step (fixed DOFs 0)
+    Eigen::VectorXd work6n;       ///< 6N scratch
+    Eigen::VectorXd work6n2;      ///< 6N scratch
+    Eigen::VectorXd fintPrev;     ///< 6N, internal forces at the start of the step (dynamics)
+    Eigen::VectorXd fextPrev;     ///< 6N
+    Eigen::VectorXd dampPrev;     ///< 6N, damping forces at the start of the step
+    Eigen::VectorXd dampNew;      ///< 6N, damping forces at the end of the step
+    /// 6N: J alpha + w x J w at the rotations of the anisotropic nodes (FeModel::
+    /// anisotropicNodes), 0 elsewhere (the implicit residual).
+    Eigen::VectorXd gyro6n;
+    FeState backup; ///< rollback copy
+    FeState trial;  ///< line-search copy
     FeEnergies energies;
     /// The implicit integrator's last evaluation (FeAssembler::assembleImplicit): configuration,
     /// tangent factors and load inputs. The next step's first iteration is at the same

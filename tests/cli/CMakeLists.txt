@@ -17,3 +17,10 @@ target_link_libraries(test_cli_project PRIVATE spinelab_cli_test_support
     nlohmann_json::nlohmann_json GTest::gtest_main)
 spinelab_target_defaults(test_cli_project)
 gtest_discover_tests(test_cli_project TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60)
+
+# spinelab-cli export-surfaces: a project with a scanned level, against the engine's registration.
+add_executable(test_cli_surfaces test_cli_surfaces.cpp)
+target_link_libraries(test_cli_surfaces PRIVATE spinelab_cli_test_support spine::project
+    spine::io_mesh nlohmann_json::nlohmann_json GTest::gtest_main)
+spinelab_target_defaults(test_cli_surfaces)
+gtest_discover_tests(test_cli_surfaces TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60)

@@ -107,8 +107,15 @@ GrayImage renderRadiograph(const SpineAnatomy& spine, const RadiographView& view
             continue;
         const auto [u0, u1] = trueCorners(v, true, coronal);
         const auto [l0, l1] = trueCorners(v, false, coronal);
+        // The body's outline: the upper corners, then the lower ones in the opposite order. On
+        // the lateral film the lower endplate's corners come posterior first (its normal points
+        // down), so the lower pair is ordered to face the upper one: no crossed quadrilateral.
+        const bool lowerReversed = (view.project(u0) - view.project(l0)).norm() >
+                                   (view.project(u0) - view.project(l1)).norm();
+        const Eigen::Vector3d& lowFirst = lowerReversed ? l0 : l1;
+        const Eigen::Vector3d& lowSecond = lowerReversed ? l1 : l0;
         std::vector<cv::Point> poly;
-        for (const Eigen::Vector3d& p : {u0, u1, l1, l0}) {
+        for (const Eigen::Vector3d& p : {u0, u1, lowFirst, lowSecond}) {
             const Eigen::Vector2d q = view.project(p);
             // Small-image pixel centres sit at integers; big pixel K covers (K + 0.5)/4 - 0.5.
             const double bx = kSuper * q.x() + 1.5, by = kSuper * q.y() + 1.5;

@@ -290,9 +290,11 @@ std::map<std::string, QString> MainWindow::scannedSurfaceSources() const {
     const auto drawn = m_document->levelSurfaces();
     for (const engine::ScannedSurfaceRef& ref : m_document->project().scannedSurfaces) {
         const QString file = QFileInfo(QString::fromStdString(ref.file.string())).fileName();
-        out[ref.level] = drawn.count(ref.level) != 0
-                             ? file
-                             : tr("%1 (file not readable: the template is drawn)").arg(file);
+        out[ref.level] =
+            drawn.count(ref.level) != 0
+                ? file
+                : tr("%1 (not shown: the file is missing or changed; the template is drawn)")
+                      .arg(file);
     }
     return out;
 }
@@ -652,7 +654,8 @@ QString MainWindow::helpText() {
         "next start.</p>"
         "<h3>Radiographs</h3>"
         "<p>File ▸ Load AP Radiograph / Load Lateral Radiograph opens the Radiographs panel "
-        "(PNG, JPEG, TIFF or DICOM). A DICOM brings its pixel size; otherwise choose Calibrate, "
+        "(PNG, JPEG, TIFF or DICOM). A DICOM file carries its pixel size; otherwise choose "
+        "Calibrate, "
         "type the marker's length and click both ends of the marker. Choose Mark endplates and "
         "click the two corners of each endplate in the order the panel asks; clicks snap to the "
         "nearest bone edge. The Cobb angles are drawn on the films and listed. Fit Spine fits "

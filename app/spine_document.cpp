@@ -189,11 +189,30 @@ void SpineDocument::loadSurfaces(const QString& baseDir) {
             m_surfaceMeshes[key] = load.meshLocal;
             continue;
         }
+        const QString level = QString::fromStdString(ref.level);
+        const QString file = QDir::toNativeSeparators(QString::fromStdString(
+            (ref.file.is_absolute() || baseDir.isEmpty() ? ref.file : toPath(baseDir) / ref.file)
+                .string()));
+        QString why;
+        switch (load.problem) {
+        case engine::ScannedSurfaceProblem::FileMissing:
+            why = tr("%1: the scanned surface \"%2\" is not there any more (moved or deleted)")
+                      .arg(level, file);
+            break;
+        case engine::ScannedSurfaceProblem::FileChanged:
+            why = tr("%1: the scanned surface \"%2\" has changed since it was registered")
+                      .arg(level, file);
+            break;
+        default:
+            // The importer's own reason (technical, in English) is kept for the details.
+            why = tr("%1: the scanned surface \"%2\" cannot be read (%3)")
+                      .arg(level, file, QString::fromStdString(load.message));
+            break;
+        }
         m_surfaceProblems << tr("%1. The template surface of %2 is drawn instead; the project "
                                 "keeps the reference (import the scan again, or File ▸ Use "
                                 "Template Surface).")
-                                 .arg(QString::fromStdString(load.message),
-                                      QString::fromStdString(ref.level));
+                                 .arg(why, level);
     }
 }
 

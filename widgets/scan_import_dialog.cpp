@@ -363,8 +363,8 @@ bool ScanImportDialog::apply() {
         return false;
     }
     m_lastMessage =
-        tr("Applied the scan to %1: its dimensions are the level's and the 3D view draws the "
-           "scanned surface (Edit ▸ Undo reverts it).")
+        tr("Applied the scan to %1: the level now has the scan's dimensions and the 3D view "
+           "draws the scanned surface (Edit ▸ Undo reverts it).")
             .arg(levelName);
     return true;
 }

@@ -271,7 +271,7 @@ void ScannedSurfaceGuiTest::movedOrChangedScanFileIsReportedAndTheReferenceKept(
     w->select(wd::SpineSelection::level(l3));
     QVERIFY(w->propertiesPanel()
                 ->valueOf(QStringLiteral("Surface"))
-                .contains(QStringLiteral("not readable")));
+                .contains(QStringLiteral("missing or changed")));
     // Saving keeps it (nothing the user made is lost).
     QString error;
     QVERIFY2(w->document()->save(&error), qPrintable(error));

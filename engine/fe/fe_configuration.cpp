@@ -68,7 +68,8 @@ void FeConfiguration::maskFixed(const FeModel& model, Eigen::VectorXd& v6n) {
 
 void FeConfiguration::imposeConstraints(const FeModel& model, FeState& state) {
     const double lambda = state.loadScale;
-    for (std::size_t n = 0; n < state.x.size(); ++n) {
+    for (const int node : model.constrainedNodes) {
+        const auto n = static_cast<std::size_t>(node);
         const auto& fx = model.fixed[n];
         const auto& val = model.prescribed[n];
         for (int k = 0; k < 3; ++k) {

@@ -240,7 +240,12 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     const FeBlockStructure& bs = m_model.blocks;
     const auto n6 = static_cast<std::size_t>(m_model.dofCount());
 
-    ws.backup.assign(state);
+    // Start of the step: the configuration is copied, v and a are swapped (O(1): the step's
+    // kinematics overwrite every entry of state.v and state.a before anything reads them; a
+    // rollback restores them from the backup).
+    ws.backup.assignConfiguration(state);
+    ws.backup.v.swap(state.v);
+    ws.backup.a.swap(state.a);
     const FeState& s0 = ws.backup;
     simd::zero(ws.step6n.data(), static_cast<std::size_t>(ws.step6n.size()));
     state.time = s0.time + c.dt;

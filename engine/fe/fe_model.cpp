@@ -475,6 +475,12 @@ void FeModel::build() {
             isotropicInertia[n] = J(0, 0);
         }
     }
+    constrainedNodes.clear();
+    for (std::size_t n = 0; n < nn; ++n) {
+        if (std::any_of(fixed[n].begin(), fixed[n].end(), [](bool f) { return f; })) {
+            constrainedNodes.push_back(static_cast<int>(n));
+        }
+    }
     massDiagonal.assign(6 * nn, 0.0);
     anisotropicNodes.clear();
     for (std::size_t n = 0; n < nn; ++n) {

@@ -165,6 +165,7 @@ public:
     /// inertia is not isotropic, which anisotropicNodes lists).
     std::vector<double> massDiagonal;
     std::vector<int> anisotropicNodes;
+    std::vector<int> constrainedNodes; ///< nodes with a fixed DOF
     /// True if the tangent has non-symmetric terms (the load stiffness of moments and of follower
     /// forces): the block solver then uses a block LU instead of the block LDL^T.
     bool nonSymmetricTangent = false;

@@ -22,14 +22,18 @@ FeState FeState::initial(const FeModel& model, double loadScale) {
 }
 
 void FeState::assign(const FeState& other) {
+    assignConfiguration(other);
+    simd::copy(v.data(), other.v.data(), static_cast<std::size_t>(v.size()));
+    simd::copy(a.data(), other.a.data(), static_cast<std::size_t>(a.size()));
+}
+
+void FeState::assignConfiguration(const FeState& other) {
     const std::size_t n = x.size();
     if (n > 0) { // vector copies (no rep-string memcpy)
         simd::copy(x.front().data(), other.x.front().data(), 3 * n);
         simd::copy(u.front().data(), other.u.front().data(), 3 * n);
         simd::copy(R.front().data(), other.R.front().data(), 9 * n);
     }
-    simd::copy(v.data(), other.v.data(), static_cast<std::size_t>(v.size()));
-    simd::copy(a.data(), other.a.data(), static_cast<std::size_t>(a.size()));
     time = other.time;
     loadScale = other.loadScale;
     std::copy(other.springTarget.begin(), other.springTarget.end(), springTarget.begin());

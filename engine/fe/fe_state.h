@@ -29,6 +29,8 @@ struct FeState {
 
     /// Copy of the values of another state of the same model, without allocating.
     void assign(const FeState& other);
+    /// The same without v and a (configuration, time, load scale, spring inputs).
+    void assignConfiguration(const FeState& other);
 };
 
 } // namespace spine::engine

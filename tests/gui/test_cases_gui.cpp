@@ -296,15 +296,19 @@ void CasesGuiTest::solveCanBeCancelled() {
     panel()->applyPreset(ConstraintPreset::PelvisFixed);
     panel()->addForce(QStringLiteral("T1"));
     panel()->setLoadSteps(400);
-    QVERIFY(m_window->solveActiveCase());
-    QVERIFY(QTest::qWaitFor(
-        [this] {
-            auto* bar = m_window->findChild<QProgressBar*>(QStringLiteral("solveProgress"));
-            return bar->maximum() > 0 && bar->value() >= 2;
+    // Cancel once two steps are done, from the worker thread's own progress report: the engine is
+    // fast enough that a cancel sent after the GUI has shown the progress can come too late.
+    spine::app::SolveRunner* runner = m_window->solveRunner();
+    const QMetaObject::Connection cancelAtTwo = connect(
+        runner, &spine::app::SolveRunner::progress, runner,
+        [runner](int done, int, const QString&) {
+            if (done >= 2)
+                runner->cancel();
         },
-        60000));
-    m_window->cancelSolve();
+        Qt::DirectConnection);
+    QVERIFY(m_window->solveActiveCase());
     QVERIFY(waitForSolve());
+    disconnect(cancelAtTwo);
     QTRY_VERIFY(m_window->lastOutcome() != nullptr);
     const auto outcome = m_window->lastOutcome();
     QCOMPARE(outcome->report.status, spine::engine::FeStatus::Cancelled);

@@ -9,6 +9,7 @@
 #include "engine/geometry/mesh_io.h"
 #include "engine/geometry/spine_meshes.h"
 #include "engine/project/project.h"
+#include "gui_test_window.h"
 #include "widgets/gl_check.h"
 #include "widgets/properties_panel.h"
 #include "widgets/scan_import_dialog.h"
@@ -43,15 +44,6 @@ QString shotPath(const QString& name) {
     const QByteArray dir = qgetenv("SPINELAB_SHOTS");
     return (dir.isEmpty() ? QDir::tempPath() : QString::fromLocal8Bit(dir)) + QLatin1Char('/') +
            name;
-}
-
-std::unique_ptr<MainWindow> makeWindow() {
-    QString error;
-    const auto loaded = spine::app::loadSpine(QString(), &error);
-    auto w = std::make_unique<MainWindow>(*loaded);
-    w->resize(1400, 900);
-    w->show();
-    return w;
 }
 
 /// A "scan" of L3 as a scanner would write it: the template's surface 6 % larger, turned and moved
@@ -100,33 +92,30 @@ int levelIndex(MainWindow* w, const char* name) {
 
 } // namespace
 
-class ScannedSurfaceGuiTest : public QObject {
+class ScannedSurfaceGuiTest : public QObject, public spine::tests::MainWindowTest {
     Q_OBJECT
 private slots:
-    void initTestCase();
+    void initTestCase() { initMainWindowTests(); }
+    void init() { openMainWindow(Wait::Exposed); }
+    void cleanup() { closeMainWindow(); }
     void scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit();
     void scanIsSavedAndDrawnAgainWhenTheProjectOpens();
     void useTemplateSurfaceIsOneUndoableStep();
     void movedOrChangedScanFileIsReportedAndTheReferenceKept();
 };
 
-void ScannedSurfaceGuiTest::initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QVERIFY2(wd::checkOpenGL().isEmpty(), qPrintable(wd::checkOpenGL()));
-}
-
 void ScannedSurfaceGuiTest::scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit() {
     QTemporaryDir dir;
-    auto w = makeWindow();
+    MainWindow* w = m_window.get();
     auto* doc = w->document();
     wd::SpineView* view = w->view();
-    const int l3 = levelIndex(w.get(), "L3");
+    const int l3 = levelIndex(w, "L3");
     QVERIFY(l3 >= 0);
     const auto templateMesh = view->shownLevelMesh(l3);
     QVERIFY(!view->showsScannedSurface(l3));
     const int undoBefore = doc->undoStack()->count();
 
-    const auto registered = importL3(w.get(), writeL3Scan(doc->anatomy(), dir.path()));
+    const auto registered = importL3(w, writeL3Scan(doc->anatomy(), dir.path()));
     QVERIFY(registered != nullptr);
     // One edit: the dimensions and the surface together.
     QCOMPARE(doc->undoStack()->count(), undoBefore + 1);
@@ -135,7 +124,7 @@ void ScannedSurfaceGuiTest::scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit() {
     QVERIFY(view->showsScannedSurface(l3));
     QVERIFY(sameMesh(*view->shownLevelMesh(l3), *registered));
     // Its neighbours keep their template meshes.
-    QVERIFY(!view->showsScannedSurface(levelIndex(w.get(), "L2")));
+    QVERIFY(!view->showsScannedSurface(levelIndex(w, "L2")));
     // The drawn actor is the scan (mm in the view).
     auto* poly = vtkPolyData::SafeDownCast(view->levelActor(l3)->GetMapper()->GetInput());
     QCOMPARE(poly->GetNumberOfPoints(), static_cast<vtkIdType>(registered->vertices.size()));
@@ -168,7 +157,7 @@ void ScannedSurfaceGuiTest::scanIsSavedAndDrawnAgainWhenTheProjectOpens() {
     std::shared_ptr<const eng::TriMesh> registered;
     std::string specAfter;
     {
-        auto w = makeWindow();
+        auto w = spine::tests::showMainWindow(*m_spine);
         registered = importL3(w.get(), writeL3Scan(w->document()->anatomy(), dir.path()));
         QVERIFY(registered != nullptr);
         specAfter = eng::specToJson(w->document()->spec());
@@ -184,11 +173,11 @@ void ScannedSurfaceGuiTest::scanIsSavedAndDrawnAgainWhenTheProjectOpens() {
     QVERIFY(ref.fileBytes > 0);
 
     // A new window opens it: L3 is drawn with the same surface, bit for bit.
-    auto w = makeWindow();
+    MainWindow* w = m_window.get();
     QVERIFY2(w->openFile(project), qPrintable(w->lastError()));
     QVERIFY(w->document()->surfaceProblems().isEmpty());
     QCOMPARE(eng::specToJson(w->document()->spec()), specAfter);
-    const int l3 = levelIndex(w.get(), "L3");
+    const int l3 = levelIndex(w, "L3");
     QVERIFY(w->view()->showsScannedSurface(l3));
     QVERIFY(sameMesh(*w->view()->shownLevelMesh(l3), *registered));
     QVERIFY(!w->document()->isModified());
@@ -200,19 +189,19 @@ void ScannedSurfaceGuiTest::scanIsSavedAndDrawnAgainWhenTheProjectOpens() {
 
 void ScannedSurfaceGuiTest::useTemplateSurfaceIsOneUndoableStep() {
     QTemporaryDir dir;
-    auto w = makeWindow();
+    MainWindow* w = m_window.get();
     auto* doc = w->document();
     auto* tools = w->radiographTools();
-    QVERIFY(importL3(w.get(), writeL3Scan(doc->anatomy(), dir.path())) != nullptr);
+    QVERIFY(importL3(w, writeL3Scan(doc->anatomy(), dir.path())) != nullptr);
     const std::string specWithScan = eng::specToJson(doc->spec());
-    const int l3 = levelIndex(w.get(), "L3");
+    const int l3 = levelIndex(w, "L3");
 
     // Nothing selected: refused with a message, nothing changes.
     w->select(wd::SpineSelection::none());
     QVERIFY(!tools->useTemplateSurfaceForSelection());
     QVERIFY(w->view()->showsScannedSurface(l3));
     // A level without a scan: refused.
-    w->select(wd::SpineSelection::level(levelIndex(w.get(), "L2")));
+    w->select(wd::SpineSelection::level(levelIndex(w, "L2")));
     QVERIFY(!tools->useTemplateSurfaceForSelection());
 
     w->select(wd::SpineSelection::level(l3));
@@ -238,7 +227,7 @@ void ScannedSurfaceGuiTest::movedOrChangedScanFileIsReportedAndTheReferenceKept(
     const QString project = dir.path() + QStringLiteral("/patient.spinelab");
     QString scanPath;
     {
-        auto w = makeWindow();
+        auto w = spine::tests::showMainWindow(*m_spine);
         scanPath = writeL3Scan(w->document()->anatomy(), dir.path());
         QVERIFY(importL3(w.get(), scanPath) != nullptr);
         QString error;
@@ -252,7 +241,7 @@ void ScannedSurfaceGuiTest::movedOrChangedScanFileIsReportedAndTheReferenceKept(
         const auto loaded = spine::app::loadSpine(QString(), &error);
         writeL3Scan(loaded->anatomy, dir.path(), 1.1);
     }
-    auto w = makeWindow();
+    MainWindow* w = m_window.get();
     QVERIFY2(w->openFile(project), qPrintable(w->lastError()));
     const QStringList problems = w->document()->surfaceProblems();
     QCOMPARE(problems.size(), 1);
@@ -265,7 +254,7 @@ void ScannedSurfaceGuiTest::movedOrChangedScanFileIsReportedAndTheReferenceKept(
     QVERIFY(box != nullptr);
     QVERIFY(box->text().contains(QStringLiteral("L3")));
     box->close();
-    const int l3 = levelIndex(w.get(), "L3");
+    const int l3 = levelIndex(w, "L3");
     QVERIFY(!w->view()->showsScannedSurface(l3));
     QCOMPARE(w->document()->project().scannedSurfaces.size(), std::size_t{1});
     w->select(wd::SpineSelection::level(l3));
@@ -286,5 +275,8 @@ void ScannedSurfaceGuiTest::movedOrChangedScanFileIsReportedAndTheReferenceKept(
     QVERIFY(!w->view()->showsScannedSurface(l3));
 }
 
-QTEST_MAIN(ScannedSurfaceGuiTest)
+int main(int argc, char** argv) {
+    return spine::tests::runGuiTests<ScannedSurfaceGuiTest>("spinelab-scanned-surface-tests", argc,
+                                                            argv);
+}
 #include "test_scanned_surface_gui.moc"

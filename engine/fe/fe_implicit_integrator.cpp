@@ -163,15 +163,33 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
     return out;
 }
 
-// r = A B (3x3), unrolled.
-SPINE_FE_INLINE void mul3(const Matrix3d& A, const Matrix3d& B, Matrix3d& r) {
-#pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j) {
-#pragma GCC unroll 3
-        for (int i = 0; i < 3; ++i) {
-            r(i, j) = A(i, 0) * B(0, j) + A(i, 1) * B(1, j) + A(i, 2) * B(2, j);
-        }
-    }
+// R = expSo3(theta) R0 (so3.h: the same Rodrigues coefficients and terms) with the
+// columns of exp as padded 4-vectors: col k of R = e0 R0(0, k) + e1 R0(1, k) + e2 R0(2, k).
+// R and R0: column-major 3x3 (distinct).
+SPINE_FE_INLINE void rotate(const double* __restrict theta, const double* __restrict R0,
+                            double* __restrict R) {
+    using simd::V4;
+    const double x = theta[0];
+    const double y = theta[1];
+    const double z = theta[2];
+    const double a2 = x * x + y * y + z * z;
+    double s = 0;
+    double c = 0;
+    rodriguesCoefficients(a2, s, c);
+    const double d = 1.0 - c * a2;
+    const V4 t = {x, y, z, 0.0};
+    const V4 e0 = (c * x) * t + V4{d, s * z, -(s * y), 0.0};
+    const V4 e1 = (c * y) * t + V4{-(s * z), d, s * x, 0.0};
+    const V4 e2 = (c * z) * t + V4{s * y, -(s * x), d, 0.0};
+    const V4 r0 = e0 * R0[0] + e1 * R0[1] + e2 * R0[2];
+    const V4 r1 = e0 * R0[3] + e1 * R0[4] + e2 * R0[5];
+    const V4 r2 = e0 * R0[6] + e1 * R0[7] + e2 * R0[8];
+    // Columns 0 and 1 as 4-wide stores (the 4th entry is overwritten by the next column).
+    simd::store4(R, r0);
+    simd::store4(R + 3, r1);
+    R[6] = r2[0];
+    R[7] = r2[1];
+    R[8] = r2[2];
 }
 
 // Configuration = start of the step + the step increment D (fixed components untouched).
@@ -184,7 +202,7 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
         if (bs.partialIndex[static_cast<std::size_t>(p)] < 0) {
             state.u[n] = s0.u[n] + D.segment<3>(i);
             state.x[n] = model.X0[n] + state.u[n];
-            mul3(expSo3(D.segment<3>(i + 3)), s0.R[n], state.R[n]);
+            rotate(D.data() + i + 3, s0.R[n].data(), state.R[n].data());
             continue;
         }
         const auto& fx = model.fixed[n];
@@ -195,7 +213,7 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
             }
         }
         if (!(fx[3] && fx[4] && fx[5])) {
-            mul3(expSo3(D.segment<3>(i + 3)), s0.R[n], state.R[n]);
+            rotate(D.data() + i + 3, s0.R[n].data(), state.R[n].data());
         }
     }
 }

@@ -21,18 +21,26 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 /// R = I + s [theta]x + c [theta]x^2 = (1 - c a^2) I + s [theta]x + c theta theta^T, with
 /// s = sin(a)/a and c = (1 - cos a)/a^2; below a = 0.01 (the rotation increments of a time step)
 /// s and c are their Taylor series to a^8, exact to round-off (truncation < 1e-22).
-inline Eigen::Matrix3d expSo3(const Eigen::Vector3d& theta) {
-    const double a2 = theta.squaredNorm();
-    double s = 0;
-    double c = 0;
+/// s = sin(a)/a and c = (1 - cos a)/a^2 from a^2 (the series below a = 0.01, multiplied by the
+/// reciprocals of its denominators: no divisions on the real-time path).
+inline void rodriguesCoefficients(double a2, double& s, double& c) {
     if (a2 < 1e-4) {
-        s = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0 * (1.0 - a2 / 72.0)));
-        c = 0.5 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0 * (1.0 - a2 / 90.0))));
+        constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0, k72 = 1.0 / 72.0;
+        constexpr double k12 = 1.0 / 12.0, k30 = 1.0 / 30.0, k56 = 1.0 / 56.0, k90 = 1.0 / 90.0;
+        s = 1.0 - a2 * k6 * (1.0 - a2 * k20 * (1.0 - a2 * k42 * (1.0 - a2 * k72)));
+        c = 0.5 * (1.0 - a2 * k12 * (1.0 - a2 * k30 * (1.0 - a2 * k56 * (1.0 - a2 * k90))));
     } else {
         const double a = std::sqrt(a2);
         s = std::sin(a) / a;
         c = (1.0 - std::cos(a)) / a2;
     }
+}
+
+inline Eigen::Matrix3d expSo3(const Eigen::Vector3d& theta) {
+    const double a2 = theta.squaredNorm();
+    double s = 0;
+    double c = 0;
+    rodriguesCoefficients(a2, s, c);
     const double x = theta.x();
     const double y = theta.y();
     const double z = theta.z();

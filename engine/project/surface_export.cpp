@@ -36,6 +36,7 @@ SurfaceExportResult exportSpineSurfaces(const Project& project, const fs::path& 
     try {
         spine = buildSpine(project.spine);
     } catch (const std::exception& e) {
+        out.problem = SurfaceExportResult::Problem::SpineInvalid;
         out.message = std::string("the project's spine cannot be built: ") + e.what();
         return out;
     }
@@ -51,6 +52,8 @@ SurfaceExportResult exportSpineSurfaces(const Project& project, const fs::path& 
         } else if (options.templateIfScanMissing) {
             out.warnings.push_back(load.message + "; the template surface is written instead");
         } else {
+            out.problem = SurfaceExportResult::Problem::ScanUnreadable;
+            out.subject = ref.level;
             out.message = load.message + " (nothing was written; --template-if-missing writes "
                                          "the template surface instead)";
             return out;
@@ -94,6 +97,8 @@ SurfaceExportResult exportSpineSurfaces(const Project& project, const fs::path& 
                  return all;
              }()) {
             if (fs::exists(f, ec)) {
+                out.problem = SurfaceExportResult::Problem::FileExists;
+                out.subject = f.string();
                 out.message = f.string() + " exists (nothing was written; --force replaces it)";
                 return out;
             }
@@ -101,6 +106,8 @@ SurfaceExportResult exportSpineSurfaces(const Project& project, const fs::path& 
     }
     fs::create_directories(outDir, ec);
     if (ec || !fs::is_directory(outDir, ec)) {
+        out.problem = SurfaceExportResult::Problem::WriteFailed;
+        out.subject = outDir.string();
         out.message = outDir.string() + ": cannot create the directory";
         return out;
     }
@@ -113,6 +120,8 @@ SurfaceExportResult exportSpineSurfaces(const Project& project, const fs::path& 
                 writeObj(*p.mesh, p.entry.file, 1000.0);
             }
         } catch (const std::exception& e) {
+            out.problem = SurfaceExportResult::Problem::WriteFailed;
+            out.subject = p.entry.file.string();
             out.message = p.entry.file.string() + ": " + e.what();
             return out;
         }
@@ -139,6 +148,8 @@ SurfaceExportResult exportSpineSurfaces(const Project& project, const fs::path& 
     std::ofstream m(manifest, std::ios::binary | std::ios::trunc);
     m << j.dump(2) << "\n";
     if (!m) {
+        out.problem = SurfaceExportResult::Problem::WriteFailed;
+        out.subject = manifest.string();
         out.message = manifest.string() + ": cannot be written";
         return out;
     }

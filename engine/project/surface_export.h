@@ -31,7 +31,11 @@ struct ExportedSurface {
 };
 
 struct SurfaceExportResult {
+    /// Why nothing was written.
+    enum class Problem { None, SpineInvalid, ScanUnreadable, FileExists, WriteFailed };
     bool ok = false;
+    Problem problem = Problem::None;
+    std::string subject; ///< the level (ScanUnreadable) or the file (FileExists, WriteFailed)
     std::string message; ///< why nothing was written (names the file or level); empty when ok
     std::vector<ExportedSurface> files;
     std::vector<std::string> warnings; ///< scans replaced by the template

@@ -7,4 +7,5 @@ spinelab_add_gui_tests(spinelab_scanned_surface_tests scanned 240
     scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit
     scanIsSavedAndDrawnAgainWhenTheProjectOpens
     useTemplateSurfaceIsOneUndoableStep
-    movedOrChangedScanFileIsReportedAndTheReferenceKept)
+    movedOrChangedScanFileIsReportedAndTheReferenceKept
+    exportSurfacesWritesTheScanAndAsksBeforeReplacing)

@@ -8,7 +8,9 @@
 #include "engine/anatomy/spec_json.h"
 #include "engine/geometry/mesh_io.h"
 #include "engine/geometry/spine_meshes.h"
+#include "engine/io/mesh_import.h"
 #include "engine/project/project.h"
+#include "engine/project/surface_export.h"
 #include "gui_test_window.h"
 #include "widgets/gl_check.h"
 #include "widgets/properties_panel.h"
@@ -102,6 +104,7 @@ private slots:
     void scanIsSavedAndDrawnAgainWhenTheProjectOpens();
     void useTemplateSurfaceIsOneUndoableStep();
     void movedOrChangedScanFileIsReportedAndTheReferenceKept();
+    void exportSurfacesWritesTheScanAndAsksBeforeReplacing();
 };
 
 void ScannedSurfaceGuiTest::scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit() {
@@ -273,6 +276,46 @@ void ScannedSurfaceGuiTest::movedOrChangedScanFileIsReportedAndTheReferenceKept(
     QVERIFY2(w->document()->surfaceProblems()[0].contains(QStringLiteral("not there")),
              qPrintable(w->document()->surfaceProblems()[0]));
     QVERIFY(!w->view()->showsScannedSurface(l3));
+}
+
+void ScannedSurfaceGuiTest::exportSurfacesWritesTheScanAndAsksBeforeReplacing() {
+    QTemporaryDir dir;
+    MainWindow* w = m_window.get();
+    auto* tools = w->radiographTools();
+    QVERIFY(w->fileMenu()->actions().contains(tools->exportSurfacesAction()));
+    const QString scan = writeL3Scan(w->document()->anatomy(), dir.path());
+    const auto registered = importL3(w, scan);
+    QVERIFY(registered != nullptr);
+    const QString out = dir.path() + QStringLiteral("/surfaces");
+    QString message;
+    QVERIFY2(tools->exportSurfacesTo(out, false, false, &message), qPrintable(message));
+    QVERIFY2(message.contains(QStringLiteral("1 from scans")), qPrintable(message));
+    // L3.stl is the registered scan placed where the spine has L3 (mm).
+    eng::MeshImportOptions o;
+    o.units = eng::MeshUnits::Millimetres;
+    o.repair = false;
+    const eng::MeshImportResult l3 =
+        eng::importSurfaceMesh((out + QStringLiteral("/L3.stl")).toStdString(), o);
+    QVERIFY2(l3.ok(), l3.message.c_str());
+    QCOMPARE(l3.mesh->triangles.size(), registered->triangles.size());
+    QVERIFY(QFile::exists(out + QStringLiteral("/surfaces.json")));
+    // Again: the files exist; nothing is replaced unless asked.
+    const QByteArray before = spine::tests::readFile(out + QStringLiteral("/T5.stl"));
+    eng::SurfaceExportResult::Problem problem{};
+    QVERIFY(!tools->exportSurfacesTo(out, false, false, &message, &problem));
+    QCOMPARE(problem, eng::SurfaceExportResult::Problem::FileExists);
+    QVERIFY2(message.contains(QStringLiteral("already exists")), qPrintable(message));
+    QCOMPARE(spine::tests::readFile(out + QStringLiteral("/T5.stl")), before);
+    QVERIFY(tools->exportSurfacesTo(out, true, false, &message));
+    // The scan gone: refused naming L3, or the template written when asked.
+    QVERIFY(QFile::remove(scan));
+    const QString out2 = dir.path() + QStringLiteral("/again");
+    QVERIFY(!tools->exportSurfacesTo(out2, false, false, &message, &problem));
+    QCOMPARE(problem, eng::SurfaceExportResult::Problem::ScanUnreadable);
+    QVERIFY2(message.contains(QStringLiteral("L3")), qPrintable(message));
+    QVERIFY(!QFile::exists(out2));
+    QVERIFY(tools->exportSurfacesTo(out2, false, true, &message));
+    QVERIFY2(message.contains(QStringLiteral("0 from scans")), qPrintable(message));
 }
 
 int main(int argc, char** argv) {

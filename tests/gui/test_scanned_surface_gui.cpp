@@ -140,6 +140,13 @@ void ScannedSurfaceGuiTest::scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit() {
     view->setStandardView(wd::StandardView::Left);
     QCoreApplication::processEvents();
     w->grab().save(shotPath(QStringLiteral("scanned_l3_window.png")));
+    // The File menu with L3 selected: the scan tools, enabled as they apply.
+    QMenu* file = w->fileMenu();
+    file->popup(w->mapToGlobal(QPoint(10, 10)));
+    QVERIFY(QTest::qWaitForWindowExposed(file));
+    QVERIFY(w->radiographTools()->useTemplateSurfaceAction()->isEnabled());
+    file->grab().save(shotPath(QStringLiteral("scanned_l3_file_menu.png")));
+    file->hide();
 
     // Undo: the template mesh again (the same cached mesh, nothing re-generated); redo: the scan.
     doc->undoStack()->undo();

@@ -268,6 +268,10 @@ int phases(const std::string& which) {
     FeState s = FeState::initial(*model, 1.0);
     FeAssembler::Options opt;
     opt.massFactor = 4e6; // dt = 1 ms
+    FeAssembler::Options forcesOnly = opt;
+    forcesOnly.tangent = false;
+    const double tr =
+        stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, forcesOnly); }, 0.5).perCpuSecond;
     const double ta =
         stepsPerSecond([&] { FeAssembler::assemble(*model, s, ws, opt); }, 0.5).perCpuSecond;
     const double tf = stepsPerSecond(
@@ -286,10 +290,10 @@ int phases(const std::string& which) {
                           },
                           0.5)
                           .perCpuSecond;
-    std::printf("%s: assembly %.1f us, factorisation %.1f us, solve %.1f us (CPU time); %d "
-                "nodes in the system, %d blocks\n",
-                which.c_str(), 1e6 / ta, 1e6 / tf - 1e6 / ta, 1e6 / ts, model->blocks.positions,
-                model->blocks.blockCount);
+    std::printf("%s: assembly %.1f us (forces only %.1f us), factorisation %.1f us, solve %.1f us "
+                "(CPU time); %d nodes in the system, %d blocks\n",
+                which.c_str(), 1e6 / ta, 1e6 / tr, 1e6 / tf - 1e6 / ta, 1e6 / ts,
+                model->blocks.positions, model->blocks.blockCount);
     return 0;
 }
 

@@ -138,6 +138,15 @@ std::filesystem::path testDirectory() {
     return dir;
 }
 
+TriMesh scanOf(const Vertebra& v, const Eigen::Isometry3d& X_SV, double sizeFactor,
+               MeshResolution resolution) {
+    TriMesh m = levelMesh(v, resolution);
+    for (auto& p : m.vertices)
+        p = X_SV * (sizeFactor * p);
+    m.normals.clear();
+    return m;
+}
+
 const SpineAnatomy& defaultSpine() {
     static const SpineAnatomy spine = buildSpine(defaultSpineSpec());
     return spine;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
+#include "engine/geometry/spine_meshes.h"
 #include "engine/geometry/tri_mesh.h"
 
 #include <filesystem>
@@ -27,6 +28,11 @@ std::filesystem::path testDirectory();
 
 /// The default spine (built once).
 const SpineAnatomy& defaultSpine();
+
+/// A "scan" of a level: its template surface at `resolution`, `sizeFactor` times its size, placed
+/// in a scanner frame by `X_SV` (m), without normals (as a scanner's file has none).
+TriMesh scanOf(const Vertebra& v, const Eigen::Isometry3d& X_SV, double sizeFactor = 1.0,
+               MeshResolution resolution = MeshResolution::fine());
 
 /// Rotation by `degrees` about `axis` (normalised here).
 Eigen::Matrix3d rotationDeg(double degrees, const Eigen::Vector3d& axis);

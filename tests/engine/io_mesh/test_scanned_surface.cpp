@@ -16,12 +16,9 @@ namespace {
 using test::defaultSpine;
 using test::rotationDeg;
 
+/// A scan of the level at the coarse resolution (fast to register).
 TriMesh scanOf(const Vertebra& v, const Eigen::Isometry3d& X_SV, double sizeFactor) {
-    TriMesh m = levelMesh(v, MeshResolution::coarse());
-    for (auto& p : m.vertices)
-        p = X_SV * (sizeFactor * p);
-    m.normals.clear();
-    return m;
+    return test::scanOf(v, X_SV, sizeFactor, MeshResolution::coarse());
 }
 
 Eigen::Isometry3d scannerPose() {

@@ -13,15 +13,7 @@ namespace {
 
 using test::defaultSpine;
 using test::rotationDeg;
-
-/// A "scan" of the level: the fine template surface, placed in a scanner frame by `X_SV`.
-TriMesh scanOf(const Vertebra& v, const Eigen::Isometry3d& X_SV, double sizeFactor = 1.0) {
-    TriMesh m = levelMesh(v, MeshResolution::fine());
-    for (auto& p : m.vertices)
-        p = X_SV * (sizeFactor * p);
-    m.normals.clear();
-    return m;
-}
+using test::scanOf;
 
 Eigen::Isometry3d scannerPose() {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -6,7 +6,9 @@
 #include <gdcmImage.h>
 #include <gdcmImageWriter.h>
 #include <gdcmMediaStorage.h>
+#include <gdcmReader.h>
 #include <gdcmUIDGenerator.h>
+#include <gdcmWriter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -111,6 +113,24 @@ void writeDicomSecondaryCapture(const GrayImage& image, const std::filesystem::p
     if (!writer.Write())
         throw RadiographError(Reason::WriteFailed,
                               "cannot write DICOM file '" + path.string() + "'");
+    if (!image.isCalibrated() || options.imagerPixelSpacing) {
+        // GDCM's image writer always writes a spacing (for a secondary capture the Nominal Scanned
+        // Pixel Spacing, 1\1 mm when none is set): remove it, so that a film of unknown pixel size
+        // does not read back as calibrated, nor the detector's spacing as the calibrated one.
+        gdcm::Reader reader;
+        reader.SetFileName(path.string().c_str());
+        if (!reader.Read())
+            throw RadiographError(Reason::WriteFailed,
+                                  "cannot read back DICOM file '" + path.string() + "'");
+        reader.GetFile().GetDataSet().Remove(gdcm::Tag(0x0028, 0x0030));
+        reader.GetFile().GetDataSet().Remove(gdcm::Tag(0x0018, 0x2010));
+        gdcm::Writer plain;
+        plain.SetFile(reader.GetFile());
+        plain.SetFileName(path.string().c_str());
+        if (!plain.Write())
+            throw RadiographError(Reason::WriteFailed,
+                                  "cannot write DICOM file '" + path.string() + "'");
+    }
 }
 
 } // namespace spine::engine

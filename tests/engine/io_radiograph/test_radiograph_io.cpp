@@ -165,6 +165,17 @@ TEST(RadiographIo, ImagerPixelSpacingIsCorrectedByTheMagnification) {
     EXPECT_NEAR(r.image.pixelSpacingY, 0.16e-3, 1e-12);
 }
 
+TEST(RadiographIo, UncalibratedImageWritesNoSpacing) {
+    // A film without a known pixel size must not read back as calibrated (GDCM's image writer
+    // would write its default 1\\1 mm Pixel Spacing).
+    const fs::path p = tempDir() / "uncalibrated.dcm";
+    writeDicomSecondaryCapture(testImage(0, 0), p);
+    const Radiograph r = loadRadiograph(p);
+    EXPECT_FALSE(r.image.isCalibrated());
+    EXPECT_EQ(r.spacingSource, SpacingSource::None);
+    EXPECT_EQ(r.image.width, 67);
+}
+
 TEST(RadiographIo, AbsurdSpacingIsDroppedOrRefused) {
     GrayImage im = testImage(50e-3, 50e-3); // 50 mm pixels
     const fs::path p = tempDir() / "absurd.dcm";

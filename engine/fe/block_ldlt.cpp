@@ -35,16 +35,17 @@ SPINE_FE_INLINE bool ldl6(double* __restrict A, double* __restrict dinv) {
             a[j][i] = A[6 * j + i];
         }
     }
+    // Left-looking with the unscaled columns u(i, k) = L(i, k) d_k kept beside L: a column needs
+    // no product with the previous pivots' D, and its division runs beside the next column.
     double d[6];
     double inv[6];
+    double u[6][6]; // u[column][row], rows below the diagonal
 #pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        double t[6];
         double dj = a[j][j];
 #pragma GCC unroll 6
         for (int k = 0; k < j; ++k) {
-            t[k] = a[k][j] * d[k]; // L(j,k) d_k
-            dj -= t[k] * a[k][j];
+            dj -= u[k][j] * a[k][j]; // u(j, k) L(j, k)
         }
         d[j] = dj;
         inv[j] = 1.0 / dj;
@@ -54,9 +55,13 @@ SPINE_FE_INLINE bool ldl6(double* __restrict A, double* __restrict dinv) {
             double v = a[j][i];
 #pragma GCC unroll 6
             for (int k = 0; k < j; ++k) {
-                v -= a[k][i] * t[k];
+                v -= u[k][i] * a[k][j]; // u(i, k) L(j, k)
             }
-            a[j][i] = v * inv[j];
+            u[j][i] = v;
+        }
+#pragma GCC unroll 6
+        for (int i = j + 1; i < 6; ++i) {
+            a[j][i] = u[j][i] * inv[j];
         }
     }
     double check = 0; // finite iff every pivot is finite and non-zero (1/0 = inf)

@@ -316,7 +316,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             }
             break;
         }
-        simd::copy(ws.delta6n.data(), ws.residual6n.data(), n6);
+        // The correction is solved in place in the residual's storage (swapped, O(1): the next
+        // residual pass rewrites every entry of the other vector).
+        ws.delta6n.swap(ws.residual6n);
         if (!ws.blockSolver.factorizeAndSolve(bs, ws.delta6n)) {
             rep.status = FeStatus::SingularTangent;
             rep.message = "singular effective tangent in the implicit step";

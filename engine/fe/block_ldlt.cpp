@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(SPINELAB_NO_TARGET_CLONES)
+// The AVX-512 path (GCC: #pragma GCC target regions; other compilers use the generic kernels).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) &&                             \
+    !defined(SPINELAB_NO_TARGET_CLONES)
 #define SPINE_FE_AVX512_PATH 1
 #include <immintrin.h>
 #endif

@@ -120,6 +120,38 @@ SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, co
     nb.t2x1 = -X2.transpose();
 }
 
+// toNodeBlocks for a truss: its chord tangent is k = Hdd alone (Hd1 = Hd2 = H11 = H12 = H22 = 0),
+// so the products with the zero blocks are left out (the same sums otherwise: X1 = k S1,
+// X2 = -k S2, t1t1 = -S1 X1 + geo, t2t2 = S2 X2 + geo, t2t1 = S2 X1).
+SPINE_FE_INLINE void trussNodeBlocks(const Matrix3d& k, const Vector3d& rho0, const Vector3d& rho1,
+                                     bool off0, bool off1, const Vector3d& gd, NodeBlocks& nb) {
+    nb.x1x1 = k;
+    Matrix3d X1 = Matrix3d::Zero();
+    Matrix3d X2 = Matrix3d::Zero();
+    nb.t1t1.setZero();
+    nb.t2t2.setZero();
+    nb.t2t1.setZero();
+    if (off0) {
+        const Matrix3d S1 = skew(rho0);
+        gemm3<false>(X1, 1.0, k, S1);
+        gemm3<false>(nb.t1t1, -1.0, S1, X1);
+        addOffsetGeometric(nb.t1t1, -gd, rho0);
+    }
+    if (off1) {
+        const Matrix3d S2 = skew(rho1);
+        gemm3<false>(X2, -1.0, k, S2);
+        gemm3<false>(nb.t2t2, 1.0, S2, X2);
+        addOffsetGeometric(nb.t2t2, gd, rho1);
+        if (off0) {
+            gemm3<false>(nb.t2t1, 1.0, S2, X1);
+        }
+    }
+    nb.x1t1 = -X1;
+    nb.x2t2 = X2;
+    nb.x2t1 = X1;
+    nb.t2x1 = -X2.transpose();
+}
+
 SPINE_FE_INLINE void scatterBlocks(const NodeBlocks& nb, const FeElementBlocks& eb, double cK,
                                    BlockLdlt& K) {
     if (eb.diag0 >= 0) {
@@ -469,14 +501,7 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
         assembleBeamBatch(model, state, batch, tangent, cK, fint, strain, forceScale2, K);
     }
     // Trusses: chord tangent k (3x3) only.
-    ChordBlocks Ht;
-    if (tangent) {
-        Ht.d1.setZero();
-        Ht.d2.setZero();
-        Ht.t11.setZero();
-        Ht.t12.setZero();
-        Ht.t22.setZero();
-    }
+    Matrix3d kt;
     for (std::size_t e = 0; e < model.trusses.size(); ++e) {
         const FeTruss& t = model.trusses[e];
         const auto n0 = static_cast<std::size_t>(t.end[0].node);
@@ -485,7 +510,7 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
         const Vector3d rho1 = state.R[n1] * t.end[1].offset;
         const Vector3d d = t.nodeChord0 + (state.u[n1] - state.u[n0]) + (rho1 - rho0);
         const TrussResult r = evaluateTrussChord(
-            d, t.EA, t.L0, t.tensionOnly, tangent ? &Ht.dd : nullptr, t.toeStrain, t.pretension);
+            d, t.EA, t.L0, t.tensionOnly, tangent ? &kt : nullptr, t.toeStrain, t.pretension);
         if (!r.active) {
             continue; // slack
         }
@@ -499,8 +524,8 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
         ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n1)) += gd;
         ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n1 + 3)) += m1;
         if (tangent) {
-            toNodeBlocks(Ht, rho0, rho1, t.end[0].offset.squaredNorm() > 0,
-                         t.end[1].offset.squaredNorm() > 0, gd, nb);
+            trussNodeBlocks(kt, rho0, rho1, t.end[0].offset.squaredNorm() > 0,
+                            t.end[1].offset.squaredNorm() > 0, gd, nb);
             scatterBlocks(nb, model.trussBlocks[e], cK, K);
         }
     }
@@ -681,8 +706,8 @@ void FeAssembler::recordImplicitEvaluation(const FeState& state, FeWorkspace& ws
     ev.valid = true;
 }
 
-void FeAssembler::addMassToTangent(const FeModel& model, const FeState& state, double cM,
-                                   FeWorkspace& ws) {
+SPINE_FE_HOT void FeAssembler::addMassToTangent(const FeModel& model, const FeState& state,
+                                                double cM, FeWorkspace& ws) {
     const FeBlockStructure& bs = model.blocks;
     for (int p = 0; p < bs.positions; ++p) {
         const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);

@@ -338,7 +338,8 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     // Start-of-step quantities for the next step.
     simd::copy(ws.fintPrev.data(), ws.fint.data(), n6);
     simd::copy(ws.fextPrev.data(), ws.fext.data(), n6);
-    simd::copy(ws.dampPrev.data(), ws.dampNew.data(), n6);
+    // dampNew is rewritten (zeroed or the stiffness part) before every read: swapped, O(1).
+    ws.dampPrev.swap(ws.dampNew);
     return rep;
 }
 

@@ -218,23 +218,45 @@ SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, 
     }
 }
 
-// step += delta; returns max |delta|.
-SPINE_FE_HOT double accumulate(Eigen::VectorXd& step, const Eigen::VectorXd& delta) {
+// step += delta and newmarkKinematics of the new step increment in one pass (the same
+// operations per entry); returns max |delta|.
+SPINE_FE_HOT double accumulateKinematics(const FeModel& model, const NewmarkCoefficients& c,
+                                         const FeState& s0, FeState& state, Eigen::VectorXd& step,
+                                         const Eigen::VectorXd& delta) {
+    const double* __restrict mask = model.freeMask.data();
     const double* __restrict p = delta.data();
-    double* __restrict q = step.data();
+    double* __restrict d = step.data();
+    const double* __restrict v0 = s0.v.data();
+    const double* __restrict a0 = s0.a.data();
+    double* __restrict v = state.v.data();
+    double* __restrict a = state.a.data();
     const auto n = static_cast<std::size_t>(delta.size());
+    const double ib = 1.0 / c.bdt2;
+    const double dt = c.dt;
+    const double c2 = c.c2;
+    const double g1 = dt * (1 - c.g);
+    const double g = dt * c.g;
     simd::D4 m = {0, 0, 0, 0};
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         const simd::D4 x = simd::load4(p + i);
-        simd::store4(q + i, simd::load4(q + i) + x);
+        const simd::D4 di = simd::load4(d + i) + x;
+        simd::store4(d + i, di);
         const simd::D4 ax = x < 0 ? -x : x;
         m = m > ax ? m : ax;
+        const simd::D4 a0i = simd::load4(a0 + i);
+        const simd::D4 a1 = (di - dt * simd::load4(v0 + i) - c2 * a0i) * ib;
+        const simd::D4 mi = simd::load4(mask + i);
+        simd::store4(a + i, mi * a1);
+        simd::store4(v + i, mi * (simd::load4(v0 + i) + (g1 * a0i + g * a1)));
     }
     double out = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
     for (; i < n; ++i) {
-        q[i] += p[i];
+        d[i] += p[i];
         out = std::max(out, std::abs(p[i]));
+        const double a1 = (d[i] - dt * v0[i] - c2 * a0[i]) * ib;
+        a[i] = mask[i] * a1;
+        v[i] = mask[i] * (v0[i] + (g1 * a0[i] + g * a1));
     }
     return out;
 }
@@ -276,8 +298,11 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     // Newton iteration.
     double r0 = -1;
     double lastStep = INFINITY;
+    bool kinematicsDone = false; // by accumulateKinematics
     for (int it = 0; it <= m_options.maxIterations; ++it) {
-        newmarkKinematics(m_model, c, s0, state, ws.step6n);
+        if (!kinematicsDone) {
+            newmarkKinematics(m_model, c, s0, state, ws.step6n);
+        }
         const bool finite = FeAssembler::assembleImplicit(m_model, state, ws, cK, cM);
         if (c.rb != 0) {
             FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2);
@@ -324,7 +349,8 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             rep.message = "singular effective tangent in the implicit step";
             break;
         }
-        lastStep = accumulate(ws.step6n, ws.delta6n);
+        lastStep = accumulateKinematics(m_model, c, s0, state, ws.step6n, ws.delta6n);
+        kinematicsDone = true;
         ++rep.iterations;
         newmarkConfiguration(m_model, s0, state, ws.step6n);
     }

@@ -26,164 +26,6 @@ SPINE_FE_INLINE void add3(double* b, int r0, int c0, double c, const Matrix3d& m
     }
 }
 
-// Block b += c * m^T at rows r0, columns c0.
-SPINE_FE_INLINE void add3t(double* b, int r0, int c0, double c, const Matrix3d& m) {
-    for (int j = 0; j < 3; ++j) {
-        double* col = b + 6 * (c0 + j) + r0;
-        col[0] += c * m(j, 0);
-        col[1] += c * m(j, 1);
-        col[2] += c * m(j, 2);
-    }
-}
-
-// The element's node blocks (rows/columns x, th of each end) from its chord-form tangent and end
-// offsets rho_k (world; S_k = [rho_k]x): dp_k = dx_k - S_k dth_k. See docs/fe.md (assembly).
-struct NodeBlocks {
-    Matrix3d x1x1, x1t1, t1t1; // diagonal block of end 0's node (x1x1 = Hdd)
-    Matrix3d x2t2, t2t2;       // diagonal block of end 1's node (x2x2 = Hdd)
-    Matrix3d x2t1, t2x1, t2t1; // off-diagonal block, rows end 1, columns end 0 (x2x1 = -Hdd)
-};
-
-// The chord tangent as 3x3 blocks (the general path, for elements with offset ends).
-struct ChordBlocks {
-    Matrix3d dd, d1, d2, t11, t12, t22;
-};
-
-SPINE_FE_INLINE void chordBlocks(const BeamChordTangent& H, ChordBlocks& b) {
-    b.dd = H.block(0, 0);
-    b.d1 = H.block(0, 1);
-    b.d2 = H.block(0, 2);
-    b.t11 = H.block(1, 1);
-    b.t12 = H.block(1, 2);
-    b.t22 = H.block(2, 2);
-}
-
-// C += s * op(A) B (3x3; op: A or A^T), unrolled (no out-of-line Eigen product kernels).
-template <bool TransposeA>
-SPINE_FE_INLINE void gemm3(Matrix3d& C, double s, const Matrix3d& A, const Matrix3d& B) {
-#pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j) {
-#pragma GCC unroll 3
-        for (int i = 0; i < 3; ++i) {
-            double v = 0;
-#pragma GCC unroll 3
-            for (int k = 0; k < 3; ++k) {
-                v += (TransposeA ? A(k, i) : A(i, k)) * B(k, j);
-            }
-            C(i, j) += s * v;
-        }
-    }
-}
-
-// C += 0.5 (f r^T + r f^T) - (f.r) I: the geometric term of a force f at a rotating offset r.
-SPINE_FE_INLINE void addOffsetGeometric(Matrix3d& C, const Vector3d& f, const Vector3d& r) {
-    const double fr = f.dot(r);
-#pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j) {
-#pragma GCC unroll 3
-        for (int i = 0; i < 3; ++i) {
-            C(i, j) += 0.5 * (f(i) * r(j) + r(i) * f(j)) - (i == j ? fr : 0.0);
-        }
-    }
-}
-
-SPINE_FE_INLINE void toNodeBlocks(const ChordBlocks& H, const Vector3d& rho0, const Vector3d& rho1,
-                                  bool off0, bool off1, const Vector3d& gd, NodeBlocks& nb) {
-    nb.x1x1 = H.dd;
-    // X1 = Hdd S1 + Hd1, X2 = Hd2 - Hdd S2 (S = [rho]x).
-    Matrix3d X1 = H.d1;
-    Matrix3d X2 = H.d2;
-    nb.t1t1 = H.t11;
-    nb.t2t2 = H.t22;
-    nb.t2t1 = H.t12.transpose();
-    if (off0) {
-        const Matrix3d S1 = skew(rho0);
-        gemm3<false>(X1, 1.0, H.dd, S1);
-        // t1t1 = S1^T X1 + Hd1^T S1 + H11 + geometric term of the rotating offset (point force
-        // -gd on end 0).
-        gemm3<false>(nb.t1t1, -1.0, S1, X1);
-        gemm3<true>(nb.t1t1, 1.0, H.d1, S1);
-        addOffsetGeometric(nb.t1t1, -gd, rho0);
-        gemm3<true>(nb.t2t1, 1.0, H.d2, S1);
-    }
-    if (off1) {
-        const Matrix3d S2 = skew(rho1);
-        gemm3<false>(X2, -1.0, H.dd, S2);
-        gemm3<false>(nb.t2t2, 1.0, S2, X2);
-        gemm3<true>(nb.t2t2, -1.0, H.d2, S2);
-        addOffsetGeometric(nb.t2t2, gd, rho1);
-        gemm3<false>(nb.t2t1, 1.0, S2, X1);
-    }
-    nb.x1t1 = -X1;
-    nb.x2t2 = X2;
-    nb.x2t1 = X1;
-    nb.t2x1 = -X2.transpose();
-}
-
-// toNodeBlocks for a truss: its chord tangent is k = Hdd alone (Hd1 = Hd2 = H11 = H12 = H22 = 0),
-// so the products with the zero blocks are left out (the same sums otherwise: X1 = k S1,
-// X2 = -k S2, t1t1 = -S1 X1 + geo, t2t2 = S2 X2 + geo, t2t1 = S2 X1).
-SPINE_FE_INLINE void trussNodeBlocks(const Matrix3d& k, const Vector3d& rho0, const Vector3d& rho1,
-                                     bool off0, bool off1, const Vector3d& gd, NodeBlocks& nb) {
-    nb.x1x1 = k;
-    Matrix3d X1 = Matrix3d::Zero();
-    Matrix3d X2 = Matrix3d::Zero();
-    nb.t1t1.setZero();
-    nb.t2t2.setZero();
-    nb.t2t1.setZero();
-    if (off0) {
-        const Matrix3d S1 = skew(rho0);
-        gemm3<false>(X1, 1.0, k, S1);
-        gemm3<false>(nb.t1t1, -1.0, S1, X1);
-        addOffsetGeometric(nb.t1t1, -gd, rho0);
-    }
-    if (off1) {
-        const Matrix3d S2 = skew(rho1);
-        gemm3<false>(X2, -1.0, k, S2);
-        gemm3<false>(nb.t2t2, 1.0, S2, X2);
-        addOffsetGeometric(nb.t2t2, gd, rho1);
-        if (off0) {
-            gemm3<false>(nb.t2t1, 1.0, S2, X1);
-        }
-    }
-    nb.x1t1 = -X1;
-    nb.x2t2 = X2;
-    nb.x2t1 = X1;
-    nb.t2x1 = -X2.transpose();
-}
-
-SPINE_FE_INLINE void scatterBlocks(const NodeBlocks& nb, const FeElementBlocks& eb, double cK,
-                                   BlockLdlt& K) {
-    if (eb.diag0 >= 0) {
-        double* b = K.block(eb.diag0);
-        add3(b, 0, 0, cK, nb.x1x1);
-        add3(b, 0, 3, cK, nb.x1t1);
-        add3t(b, 3, 0, cK, nb.x1t1);
-        add3(b, 3, 3, cK, nb.t1t1);
-    }
-    if (eb.diag1 >= 0) {
-        double* b = K.block(eb.diag1);
-        add3(b, 0, 0, cK, nb.x1x1);
-        add3(b, 0, 3, cK, nb.x2t2);
-        add3t(b, 3, 0, cK, nb.x2t2);
-        add3(b, 3, 3, cK, nb.t2t2);
-    }
-    if (eb.off >= 0) {
-        double* b = K.block(eb.off);
-        if (eb.offRowsEnd1) { // [x2x1 x2t1; t2x1 t2t1]
-            add3(b, 0, 0, -cK, nb.x1x1);
-            add3(b, 0, 3, cK, nb.x2t1);
-            add3(b, 3, 0, cK, nb.t2x1);
-            add3(b, 3, 3, cK, nb.t2t1);
-        } else { // the transpose: rows end 0
-            add3(b, 0, 0, -cK, nb.x1x1);
-            add3t(b, 0, 3, cK, nb.t2x1);
-            add3t(b, 3, 0, cK, nb.x2t1);
-            add3t(b, 3, 3, cK, nb.t2t1);
-        }
-    }
-}
-
 using simd::D4;
 using simd::load2;
 using simd::load4;
@@ -355,6 +197,122 @@ SPINE_FE_INLINE void transpose4(V4& x0, V4& x1, V4& x2, V4& x3) {
 #endif
 }
 
+// Column j of [r]x as a padded vector. Here and in P the 4th lane is a don't-care (scatterChord
+// reads lanes 0-2; no zero-extending moves: valgrind 3.19 decodes vmovq xmm, xmm only in one
+// encoding).
+SPINE_FE_INLINE V4 skewColumn(const Vector3d& r, int j) {
+    return j == 0 ? V4{0.0, r(2), -r(1), -r(1)}
+                  : (j == 1 ? V4{-r(2), 0.0, r(0), r(0)} : V4{r(1), -r(0), 0.0, -r(0)});
+}
+
+// sum_k A[k] x[k] (A: padded columns; the matrix times the vector x).
+SPINE_FE_INLINE V4 combine(V4 a0, V4 a1, V4 a2, V4 x) {
+    return (a0 * x[0] + a1 * x[1]) + a2 * x[2];
+}
+
+// C (padded columns) += 0.5 (f r^T + r f^T) - (f.r) I (addOffsetGeometric).
+SPINE_FE_INLINE void addGeometricColumns(V4 (&C)[3], const Vector3d& f, const Vector3d& r) {
+    const double fr = f.dot(r);
+    const V4 fv = {f(0), f(1), f(2), f(2)};
+    const V4 rv = {r(0), r(1), r(2), r(2)};
+    for (int j = 0; j < 3; ++j) {
+        V4 e = 0.5 * (fv * r(j) + rv * f(j));
+        e[j] -= fr;
+        C[j] += e;
+    }
+}
+
+// An element with offset ends rho_k (world; S_k = [rho_k]x, dp_k = dx_k - S_k dth_k) has the node
+// blocks of an element without offsets (scatterChord) whose chord tangent is
+// P = [Hdd X1 X2; X1^T T11 T21^T; X2^T T21 T22], X1 = Hd1 + Hdd S1, X2 = Hd2 - Hdd S2,
+// T11 = H11 - S1 X1 + H1d S1 + G(-gd, rho0), T22 = H22 + S2 X2 - H2d S2 + G(gd, rho1),
+// T21 = H21 + H2d S1 + S2 X1 (G: the geometric term of a force at a rotating offset,
+// addGeometricColumns; H is exactly symmetric: H1d = Hd1^T). P on padded columns. Truss: H = Hdd
+// (the other blocks zero, their products left out).
+template <bool Truss>
+SPINE_FE_INLINE void offsetChordTangent(const BeamChordTangent& H, const Vector3d& rho0,
+                                        const Vector3d& rho1, bool off0, bool off1,
+                                        const Vector3d& gd, BeamChordTangent& P) {
+    const auto& c = H.c;
+    const V4 z = {0, 0, 0, 0};
+    V4 dd[3], X1[3], X2[3], T11[3], T22[3], T21[3];
+    for (int j = 0; j < 3; ++j) {
+        dd[j] = load4(c[j][0]);
+        X1[j] = Truss ? z : load4(c[3 + j][0]);
+        X2[j] = Truss ? z : load4(c[6 + j][0]);
+        T11[j] = Truss ? z : load4(c[3 + j][1]);
+        T22[j] = Truss ? z : load4(c[6 + j][2]);
+        T21[j] = Truss ? z : load4(c[3 + j][2]);
+    }
+    if (off0) {
+        const V4 s10 = skewColumn(rho0, 0);
+        const V4 s11 = skewColumn(rho0, 1);
+        const V4 s12 = skewColumn(rho0, 2);
+        const V4 S1[3] = {s10, s11, s12};
+        for (int j = 0; j < 3; ++j) {
+            X1[j] += combine(dd[0], dd[1], dd[2], S1[j]);
+        }
+        for (int j = 0; j < 3; ++j) {
+            T11[j] -= combine(s10, s11, s12, X1[j]);
+        }
+        if constexpr (!Truss) {
+            const V4 h1d[3] = {load4(c[0][1]), load4(c[1][1]), load4(c[2][1])};
+            const V4 h2d[3] = {load4(c[0][2]), load4(c[1][2]), load4(c[2][2])};
+            for (int j = 0; j < 3; ++j) {
+                T11[j] += combine(h1d[0], h1d[1], h1d[2], S1[j]);
+                T21[j] += combine(h2d[0], h2d[1], h2d[2], S1[j]);
+            }
+        }
+        addGeometricColumns(T11, -gd, rho0);
+    }
+    if (off1) {
+        const V4 s20 = skewColumn(rho1, 0);
+        const V4 s21 = skewColumn(rho1, 1);
+        const V4 s22 = skewColumn(rho1, 2);
+        const V4 S2[3] = {s20, s21, s22};
+        for (int j = 0; j < 3; ++j) {
+            X2[j] -= combine(dd[0], dd[1], dd[2], S2[j]);
+        }
+        for (int j = 0; j < 3; ++j) {
+            T22[j] += combine(s20, s21, s22, X2[j]);
+        }
+        if constexpr (!Truss) {
+            const V4 h2d[3] = {load4(c[0][2]), load4(c[1][2]), load4(c[2][2])};
+            for (int j = 0; j < 3; ++j) {
+                T22[j] -= combine(h2d[0], h2d[1], h2d[2], S2[j]);
+            }
+        }
+        addGeometricColumns(T22, gd, rho1);
+        for (int j = 0; j < 3; ++j) {
+            T21[j] += combine(s20, s21, s22, X1[j]);
+        }
+    }
+    auto& o = P.c;
+    for (int j = 0; j < 3; ++j) {
+        store4(o[j][0], dd[j]);
+        store4(o[3 + j][0], X1[j]);
+        store4(o[6 + j][0], X2[j]);
+        store4(o[3 + j][1], T11[j]);
+        store4(o[6 + j][2], T22[j]);
+        store4(o[3 + j][2], T21[j]);
+    }
+    V4 a0 = X1[0], a1 = X1[1], a2 = X1[2], a3 = X1[2];
+    transpose4(a0, a1, a2, a3);
+    store4(o[0][1], a0);
+    store4(o[1][1], a1);
+    store4(o[2][1], a2);
+    a0 = X2[0], a1 = X2[1], a2 = X2[2], a3 = X2[2];
+    transpose4(a0, a1, a2, a3);
+    store4(o[0][2], a0);
+    store4(o[1][2], a1);
+    store4(o[2][2], a2);
+    a0 = T21[0], a1 = T21[1], a2 = T21[2], a3 = T21[2];
+    transpose4(a0, a1, a2, a3);
+    store4(o[6][1], a0);
+    store4(o[7][1], a1);
+    store4(o[8][1], a2);
+}
+
 // Four beams without offsets: the chord kernel on vector lanes (beam_kernel.h), then per beam the
 // forces and the scatter of its tangent.
 SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& state,
@@ -375,10 +333,14 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
         if (b.offset[0]) {
             rho[l][0].noalias() = R0 * b.end[0].offset;
             d -= rho[l][0];
+        } else {
+            rho[l][0].setZero();
         }
         if (b.offset[1]) {
             rho[l][1].noalias() = R1 * b.end[1].offset;
             d += rho[l][1];
+        } else {
+            rho[l][1].setZero();
         }
         Vector3d t[4];
         if (b.identityQ[0]) {
@@ -469,11 +431,9 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
             if (!off0 && !off1) {
                 scatterChord(H[l], eb, cK, K);
             } else {
-                ChordBlocks cb;
-                NodeBlocks nb;
-                chordBlocks(H[l], cb);
-                toNodeBlocks(cb, rho[l][0], rho[l][1], off0, off1, gd, nb);
-                scatterBlocks(nb, eb, cK, K);
+                alignas(32) BeamChordTangent P;
+                offsetChordTangent<false>(H[l], rho[l][0], rho[l][1], off0, off1, gd, P);
+                scatterChord(P, eb, cK, K);
             }
         }
     }
@@ -494,14 +454,14 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
     double forceScale2 = 0;
     double* fint = ws.fintElements.data();
 
-    NodeBlocks nb;
-
     // Beams four at a time (one per vector lane): those without offsets first, then those with.
     for (const FeBeamBatch& batch : model.beamBatches) {
         assembleBeamBatch(model, state, batch, tangent, cK, fint, strain, forceScale2, K);
     }
     // Trusses: chord tangent k (3x3) only.
-    Matrix3d kt;
+    Matrix3d kt = Matrix3d::Zero();
+    alignas(32) BeamChordTangent Hk{}; // only its columns of k are read
+    alignas(32) BeamChordTangent P;
     for (std::size_t e = 0; e < model.trusses.size(); ++e) {
         const FeTruss& t = model.trusses[e];
         const auto n0 = static_cast<std::size_t>(t.end[0].node);
@@ -524,9 +484,12 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
         ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n1)) += gd;
         ws.fintElements.segment<3>(static_cast<Eigen::Index>(6 * n1 + 3)) += m1;
         if (tangent) {
-            trussNodeBlocks(kt, rho0, rho1, t.end[0].offset.squaredNorm() > 0,
-                            t.end[1].offset.squaredNorm() > 0, gd, nb);
-            scatterBlocks(nb, model.trussBlocks[e], cK, K);
+            for (int j = 0; j < 3; ++j) {
+                store4(Hk.c[j][0], V4{kt(0, j), kt(1, j), kt(2, j), kt(2, j)});
+            }
+            offsetChordTangent<true>(Hk, rho0, rho1, t.end[0].offset.squaredNorm() > 0,
+                                     t.end[1].offset.squaredNorm() > 0, gd, P);
+            scatterChord(P, model.trussBlocks[e], cK, K);
         }
     }
     ws.energies.strain = strain;

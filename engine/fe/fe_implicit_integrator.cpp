@@ -90,15 +90,19 @@ SPINE_FE_HOT void newmarkKinematics(const FeModel& model, const NewmarkCoefficie
 
 // The inertia M a + gyro (lumped: FeModel::massDiagonal per DOF, the full J and its gyroscopic
 // moment only at the anisotropic nodes, ws.gyro6n), the mass-proportional damping ra M v (added
-// to dampNew, which holds the stiffness part or 0), the HHT residual
+// to dampNew, which holds the stiffness part if StiffnessDamping; else dampNew is written, its
+// anisotropic part from ws.dampGyro6n), the HHT residual
 // r = (1+al) (fext - fint - damp) - al (fext_n - fint_n - damp_n) - inertia (fixed DOFs 0), and
 // the norms of the residual and of the reference forces: one vector pass over the DOFs.
-SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCoefficients& c,
-                                           const FeState& state, FeWorkspace& ws) {
+template <bool StiffnessDamping>
+SPINE_FE_INLINE ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCoefficients& c,
+                                              const FeState& state, FeWorkspace& ws) {
     const double* __restrict v = state.v.data();
     const double* __restrict a = state.a.data();
     double* __restrict gyro = ws.gyro6n.data();
     double* __restrict damp = ws.dampNew.data();
+    // The damping read: dampNew (stiffness part) or the anisotropic part alone.
+    double* __restrict dampGyro = ws.dampGyro6n.data();
     for (const int node : model.anisotropicNodes) {
         const auto n = static_cast<std::size_t>(node);
         const std::size_t i = 6 * n;
@@ -109,7 +113,11 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
         const Vector3d in = Jw * al3 + w.cross(Jv);
         for (int k = 0; k < 3; ++k) {
             gyro[i + 3 + k] = in(k);
-            damp[i + 3 + k] += c.ra * Jv(k);
+            if constexpr (StiffnessDamping) {
+                damp[i + 3 + k] += c.ra * Jv(k);
+            } else {
+                dampGyro[i + 3 + k] = c.ra * Jv(k);
+            }
         }
     }
     // Four entries at a time (6N is a multiple of 4 or of 2: a 2-wide tail).
@@ -133,7 +141,8 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
         const simd::D4 fe = load4(fext + q);
         const simd::D4 fi = load4(fint + q);
         const simd::D4 in = m * load4(a + q) + load4(gyro + q);
-        const simd::D4 d = load4(damp + q) + (ra * m) * load4(v + q);
+        const simd::D4 d =
+            load4(StiffnessDamping ? damp + q : dampGyro + q) + (ra * m) * load4(v + q);
         simd::store4(damp + q, d);
         const simd::D4 rq =
             load4(mask + q) * (al1 * (fe - fi - d) - in -
@@ -151,7 +160,7 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
     out.inertia2 = (in2[0] + in2[1]) + (in2[2] + in2[3]);
     for (; q < nq; ++q) {
         const double in = md[q] * a[q] + gyro[q];
-        damp[q] += (ra * md[q]) * v[q];
+        damp[q] = (StiffnessDamping ? damp[q] : dampGyro[q]) + (ra * md[q]) * v[q];
         const double rq = mask[q] * (al1 * (fext[q] - fint[q] - damp[q]) - in -
                                      al * (fextP[q] - fintP[q] - dampP[q]));
         r[q] = rq;
@@ -161,6 +170,18 @@ SPINE_FE_HOT ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCo
         out.inertia2 += in * in;
     }
     return out;
+}
+
+SPINE_FE_HOT ResidualNorms newmarkResidualStiffnessDamping(const FeModel& model,
+                                                           const NewmarkCoefficients& c,
+                                                           const FeState& state, FeWorkspace& ws) {
+    return newmarkResidual<true>(model, c, state, ws);
+}
+
+SPINE_FE_HOT ResidualNorms newmarkResidualMassDamping(const FeModel& model,
+                                                      const NewmarkCoefficients& c,
+                                                      const FeState& state, FeWorkspace& ws) {
+    return newmarkResidual<false>(model, c, state, ws);
 }
 
 // R = expSo3(theta) R0 (so3.h: the same Rodrigues coefficients and terms) with the
@@ -308,10 +329,10 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2);
             ws.dampNew = (c.rb / cK) * ws.work6n2;
             FeAssembler::addMassTimes(m_model, state, state.v, -c.rb * cM / cK, ws.dampNew);
-        } else {
-            simd::zero(ws.dampNew.data(), static_cast<std::size_t>(ws.dampNew.size()));
         }
-        const ResidualNorms norms = newmarkResidual(m_model, c, state, ws);
+        const ResidualNorms norms = c.rb != 0
+                                        ? newmarkResidualStiffnessDamping(m_model, c, state, ws)
+                                        : newmarkResidualMassDamping(m_model, c, state, ws);
         const double rn = std::sqrt(norms.r2);
         rep.residual = rn;
         const double ref = std::max(

@@ -18,7 +18,8 @@ FeWorkspace::FeWorkspace(const FeModel& model)
       fextPrev(Eigen::VectorXd::Zero(model.dofCount())),
       dampPrev(Eigen::VectorXd::Zero(model.dofCount())),
       dampNew(Eigen::VectorXd::Zero(model.dofCount())),
-      gyro6n(Eigen::VectorXd::Zero(model.dofCount())), backup(FeState::initial(model)),
+      gyro6n(Eigen::VectorXd::Zero(model.dofCount())),
+      dampGyro6n(Eigen::VectorXd::Zero(model.dofCount())), backup(FeState::initial(model)),
       trial(FeState::initial(model)) {
     K.makeCompressed();
     blockSolver.allocate(model.blocks, model.nonSymmetricTangent);

@@ -45,6 +45,9 @@ struct FeWorkspace {
     /// 6N: J alpha + w x J w at the rotations of the anisotropic nodes (FeModel::
     /// anisotropicNodes), 0 elsewhere (the implicit residual).
     Eigen::VectorXd gyro6n;
+    /// 6N: the mass-proportional damping ra J w at the rotations of the anisotropic nodes, 0
+    /// elsewhere (the implicit residual without stiffness-proportional damping).
+    Eigen::VectorXd dampGyro6n;
     FeState backup; ///< rollback copy
     FeState trial;  ///< line-search copy
     FeEnergies energies;

@@ -333,14 +333,10 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
         if (b.offset[0]) {
             rho[l][0].noalias() = R0 * b.end[0].offset;
             d -= rho[l][0];
-        } else {
-            rho[l][0].setZero();
         }
         if (b.offset[1]) {
             rho[l][1].noalias() = R1 * b.end[1].offset;
             d += rho[l][1];
-        } else {
-            rho[l][1].setZero();
         }
         Vector3d t[4];
         if (b.identityQ[0]) {

@@ -421,8 +421,9 @@ void FeModel::build() {
         }
     }
     // First writes of the assembly (in its order: the batches lane by lane, then the trusses):
-    // a beam without offsets that first touches a block stores into it; every other block is
-    // zeroed before the assembly.
+    // a beam that first touches a block stores into it (every beam scatters through the chord
+    // path, offset beams too); every other block (fill, first touched by a truss, which may be
+    // slack) is zeroed before the assembly.
     {
         std::vector<char> touched(static_cast<std::size_t>(blocks.blockCount), 0);
         zeroBlocks.clear();
@@ -442,10 +443,9 @@ void FeModel::build() {
             for (int l = 0; l < batch.count; ++l) {
                 const auto e = static_cast<std::size_t>(batch.beam[static_cast<std::size_t>(l)]);
                 FeElementBlocks& eb = beamBlocks[e];
-                const bool store = !beams[e].offset[0] && !beams[e].offset[1];
-                touch(eb.diag0, store, eb.first0);
-                touch(eb.diag1, store, eb.first1);
-                touch(eb.off, store, eb.firstOff);
+                touch(eb.diag0, true, eb.first0);
+                touch(eb.diag1, true, eb.first1);
+                touch(eb.off, true, eb.firstOff);
             }
         }
         for (FeElementBlocks& eb : trussBlocks) {

@@ -54,7 +54,7 @@ struct FeElementBlocks {
     int diag1 = -1;          ///< diagonal block of end 1's node
     int off = -1;            ///< off-diagonal block of the two nodes, -1 if none
     bool offRowsEnd1 = true; ///< the off block's rows are end 1's node (else end 0's)
-    /// The assembler's first write to diag0 / diag1 / off (beams without offsets only): it
+    /// The assembler's first write to diag0 / diag1 / off (beams only, not trusses): it
     /// stores instead of adding, and the block is not zeroed first (FeModel::zeroBlocks).
     bool first0 = false, first1 = false, firstOff = false;
 };
@@ -156,7 +156,7 @@ public:
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
     std::vector<FeBeamBatch> beamBatches; ///< all beams, four at a time
     /// Blocks the assembler zeroes before the elements are added: those not first written by a
-    /// beam without offsets (FeElementBlocks::first0..), e.g. the fill blocks.
+    /// beam (FeElementBlocks::first0..), e.g. the fill blocks and those first touched by a truss.
     std::vector<int> zeroBlocks;
     std::vector<int> fixedDofs;           ///< DOF numbers (6 n + k) of the fixed DOFs
     std::vector<double> freeMask;         ///< 6N: 1 for a free DOF, 0 for a fixed one

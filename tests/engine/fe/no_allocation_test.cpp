@@ -94,8 +94,17 @@ FeModelSpec hapticCantilever() {
     return s;
 }
 
-TEST(NoAllocation, ImplicitStepsWithMovingSpringTarget) {
-    auto model = FeModel::compile(hapticCantilever());
+/// What `steps` implicit steps of `spec` did once the integrator had run one step: the heap
+/// allocations made, the steps that succeeded, the final state. The spring target moves each step
+/// (the haptic device moves).
+struct ImplicitRun {
+    long allocations = 0;
+    int ok = 0;
+    Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+};
+
+ImplicitRun runImplicitSteps(const FeModelSpec& spec, int steps) {
+    auto model = FeModel::compile(spec);
     FeWorkspace ws(*model);
     FeState s = FeState::initial(*model, 1.0);
     FeImplicitOptions o;
@@ -104,16 +113,24 @@ TEST(NoAllocation, ImplicitStepsWithMovingSpringTarget) {
     o.acceptUnconverged = true;
     FeImplicitIntegrator im(*model, o);
     im.initialize(s, ws);
-    ASSERT_TRUE(im.step(s, ws).ok());
+    ImplicitRun run;
+    if (!im.step(s, ws).ok())
+        return run;
     const long before = gAllocations.load();
-    int ok = 0;
-    for (int i = 0; i < 200; ++i) {
-        s.springTarget[0].y() += 1e-4; // the haptic device moves
-        ok += im.step(s, ws).ok() ? 1 : 0;
+    for (int i = 0; i < steps; ++i) {
+        s.springTarget[0].y() += 1e-4;
+        run.ok += im.step(s, ws).ok() ? 1 : 0;
     }
-    EXPECT_EQ(gAllocations.load() - before, 0);
-    EXPECT_EQ(ok, 200);
-    EXPECT_GT(s.x.back().y(), 0.001); // the spring pulled the tip up
+    run.allocations = gAllocations.load() - before;
+    run.tip = s.x.back();
+    return run;
+}
+
+TEST(NoAllocation, ImplicitStepsWithMovingSpringTarget) {
+    const ImplicitRun run = runImplicitSteps(hapticCantilever(), 200);
+    EXPECT_EQ(run.allocations, 0);
+    EXPECT_EQ(run.ok, 200);
+    EXPECT_GT(run.tip.y(), 0.001); // the spring pulled the tip up
 }
 
 // The same with follower loads: a non-symmetric tangent (block LU path).
@@ -129,25 +146,10 @@ TEST(NoAllocation, ImplicitStepsWithFollowerLoads) {
     m.moment = Eigen::Vector3d(0.01, 0.0, 0.02);
     m.follower = true;
     spec.moments.push_back(m);
-    auto model = FeModel::compile(spec);
-    ASSERT_TRUE(model->nonSymmetricTangent);
-    FeWorkspace ws(*model);
-    FeState s = FeState::initial(*model, 1.0);
-    FeImplicitOptions o;
-    o.dt = 1e-3;
-    o.maxIterations = 3;
-    o.acceptUnconverged = true;
-    FeImplicitIntegrator im(*model, o);
-    im.initialize(s, ws);
-    ASSERT_TRUE(im.step(s, ws).ok());
-    const long before = gAllocations.load();
-    int ok = 0;
-    for (int i = 0; i < 100; ++i) {
-        s.springTarget[0].y() += 1e-4;
-        ok += im.step(s, ws).ok() ? 1 : 0;
-    }
-    EXPECT_EQ(gAllocations.load() - before, 0);
-    EXPECT_EQ(ok, 100);
+    ASSERT_TRUE(FeModel::compile(spec)->nonSymmetricTangent);
+    const ImplicitRun run = runImplicitSteps(spec, 100);
+    EXPECT_EQ(run.allocations, 0);
+    EXPECT_EQ(run.ok, 100);
 }
 
 TEST(NoAllocation, ExplicitSteps) {

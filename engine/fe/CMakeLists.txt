@@ -2,6 +2,7 @@
 add_library(spine_fe STATIC
     beam_element.cpp
     block_ldlt.cpp
+    block_ldlt_lanes.cpp
     case_runner.cpp
     case_validation.cpp
     fe_assembler.cpp

@@ -303,6 +303,7 @@ void BlockLdlt::allocate(const FeBlockStructure& s, bool nonSymmetric) {
     m_upper.assign(nonSymmetric ? m_blocks.size() : 0, Matrix6d::Zero());
     m_tmp.assign(static_cast<std::size_t>(std::max(1, s.maxNeighbours)), Matrix6d::Zero());
     m_dinv.assign(static_cast<std::size_t>(std::max(1, s.positions)), Vector6d::Zero());
+    allocateLanes(s);
 }
 
 void BlockLdlt::setZero() {
@@ -382,6 +383,9 @@ bool BlockLdlt::factorize(const FeBlockStructure& s) {
     if (m_nonSymmetric) {
         return factorizeGeneral(s);
     }
+    if (s.lanePositions > 0 && !factorizeLanes(s, nullptr)) {
+        return false;
+    }
     return m_avx512 ? factorizeSymmetricAvx512(s, nullptr) : factorizeSymmetric(s, nullptr);
 }
 
@@ -393,6 +397,9 @@ bool BlockLdlt::factorizeAndSolve(const FeBlockStructure& s, Eigen::VectorXd& b)
         }
         solveInPlace(s, b);
         return true;
+    }
+    if (s.lanePositions > 0 && !factorizeLanes(s, b.data())) {
+        return false;
     }
     if (!(m_avx512 ? factorizeSymmetricAvx512(s, b.data()) : factorizeSymmetric(s, b.data()))) {
         return false;
@@ -409,7 +416,7 @@ bool BlockLdlt::factorizeSymmetric(const FeBlockStructure& s, double* x) {
     const int* nbrBlock = s.nbrBlock.data();
     const int* updStart = s.updStart.data();
     const int* upd = s.upd.data();
-    for (int p = 0; p < s.positions; ++p) {
+    for (int p = s.lanePositions; p < s.positions; ++p) {
         double* D = m_blocks[static_cast<std::size_t>(p)].data();
         double* dinv = m_dinv[static_cast<std::size_t>(p)].data();
         if (!ldl6(D, dinv)) {
@@ -530,7 +537,7 @@ bool BlockLdlt::factorizeSymmetricAvx512(const FeBlockStructure& s, double* x) {
     double* scratch = m_scratch.data();
     scratch += (64 - reinterpret_cast<std::uintptr_t>(scratch) % 64) % 64 / sizeof(double);
     const int stride = 48 * std::max(1, s.maxNeighbours);
-    for (int p = 0; p < s.positions; ++p) {
+    for (int p = s.lanePositions; p < s.positions; ++p) {
         double* D = m_blocks[static_cast<std::size_t>(p)].data();
         double* dinv = m_dinv[static_cast<std::size_t>(p)].data();
         if (!ldl6(D, dinv)) {
@@ -632,7 +639,10 @@ void BlockLdlt::solveInPlace(const FeBlockStructure& s, Eigen::VectorXd& b) cons
         }
         return;
     }
-    for (int p = 0; p < s.positions; ++p) {
+    if (s.lanePositions > 0) {
+        forwardLanes(s, x);
+    }
+    for (int p = s.lanePositions; p < s.positions; ++p) {
         double* xi = x + 6 * order[p];
         forwardPivot(m_blocks[static_cast<std::size_t>(p)].data(),
                      m_dinv[static_cast<std::size_t>(p)].data(), xi);
@@ -651,7 +661,7 @@ void BlockLdlt::backward(const FeBlockStructure& s, double* x) const {
     const int* nbrStart = s.nbrStart.data();
     const int* nbrPos = s.nbrPos.data();
     const int* nbrBlock = s.nbrBlock.data();
-    for (int p = s.positions; p-- > 0;) {
+    for (int p = s.positions; p-- > s.lanePositions;) {
         // x_i = L^-T (u_i - D^-1 sum_a V_a^T x_a).
         double t[6] = {0, 0, 0, 0, 0, 0};
         for (int k = nbrStart[p]; k < nbrStart[p + 1]; ++k) {
@@ -660,6 +670,9 @@ void BlockLdlt::backward(const FeBlockStructure& s, double* x) const {
         }
         backwardPivot(m_blocks[static_cast<std::size_t>(p)].data(),
                       m_dinv[static_cast<std::size_t>(p)].data(), t, x + 6 * order[p]);
+    }
+    if (s.lanePositions > 0) {
+        backwardLanes(s, x);
     }
 }
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 namespace spine::engine {
@@ -62,6 +63,13 @@ private:
     void backward(const FeBlockStructure& s, double* x) const;
     bool factorizeGeneral(const FeBlockStructure& s);
     void mask(const FeBlockStructure& s);
+    // The lane groups (block_ldlt_lanes.cpp): positions [0, s.lanePositions).
+    void allocateLanes(const FeBlockStructure& s);
+    bool factorizeLanes(const FeBlockStructure& s, double* forward);
+    void forwardLanes(const FeBlockStructure& s, double* x) const;
+    void backwardLanes(const FeBlockStructure& s, double* x) const;
+    double* laneData();
+    const double* laneData() const;
 
     bool m_nonSymmetric = false;
     bool m_avx512 = false;
@@ -72,6 +80,12 @@ private:
     std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_upper; ///< LU: upper blocks
     std::vector<Matrix6d, Eigen::aligned_allocator<Matrix6d>> m_tmp;   ///< scaled V blocks
     std::vector<Vector6d, Eigen::aligned_allocator<Vector6d>> m_dinv;  ///< per position: 1/D
+    /// Lane groups: per step, the factor of its pivots and the forward substitution's u in
+    /// 8-wide vectors (64-byte aligned inside the vector); an idle lane's pivot, blocks and x.
+    std::vector<double> m_laneStorage;
+    std::array<double, 36> m_identity{};
+    std::array<double, 36> m_zeroBlock{};
+    std::array<double, 6> m_dummyX{};
 };
 
 } // namespace spine::engine

@@ -497,6 +497,22 @@ void FeModel::build() {
     for (const FeForce& f : forces) {
         nonSymmetricTangent = nonSymmetricTangent || f.follower;
     }
+    // The lane groups' fill blocks with their anchors are never read nor written by the
+    // symmetric factorisation (it carries them in vectors): they stay zero, not zeroed per step.
+    if (!nonSymmetricTangent) {
+        std::vector<char> laneFill(static_cast<std::size_t>(blocks.blockCount), 0);
+        for (int p = 0; p < blocks.lanePositions; ++p) {
+            if (blocks.laneAnchorBlock[static_cast<std::size_t>(p)] < 0) {
+                const int s0 = blocks.nbrStart[static_cast<std::size_t>(p)];
+                laneFill[static_cast<std::size_t>(blocks.nbrBlock[static_cast<std::size_t>(
+                    s0 + blocks.laneAnchorSlot[static_cast<std::size_t>(p)])])] = 1;
+            }
+        }
+        zeroBlocks.erase(
+            std::remove_if(zeroBlocks.begin(), zeroBlocks.end(),
+                           [&](int b) { return laneFill[static_cast<std::size_t>(b)] != 0; }),
+            zeroBlocks.end());
+    }
     inertiaBodyInv.resize(nn);
     for (std::size_t n = 0; n < nn; ++n) {
         const double d = inertiaBody[n].determinant();
@@ -504,7 +520,7 @@ void FeModel::build() {
     }
 }
 
-void FeModel::buildBlockStructure() {
+void FeModel::buildBlockStructure(bool withLaneGroups) {
     const std::size_t nn = X0.size();
     FeBlockStructure& bs = blocks;
     bs = FeBlockStructure();
@@ -530,19 +546,112 @@ void FeModel::buildBlockStructure() {
     for (const FeTruss& t : trusses) {
         couple(t.end[0].node, t.end[1].node);
     }
-    // Minimum-degree elimination (exact degrees with fill; ties: alternately the highest and the
-    // lowest node index, so that the chains of beam nodes inside the discs go before the
-    // vertebrae they join, and the chains are independent of each other).
     const std::vector<std::set<int>> graph = adj;
     std::vector<char> done(nn, 0);
     for (std::size_t n = 0; n < nn; ++n) {
         done[n] = inSystem[n] ? 0 : 1;
     }
+    // Eliminates v symbolically from adj (its neighbours become a clique).
+    auto eliminateNode = [](std::vector<std::set<int>>& g, int v) {
+        const std::vector<int> nb(g[static_cast<std::size_t>(v)].begin(),
+                                  g[static_cast<std::size_t>(v)].end());
+        for (const int a : nb) {
+            auto& sa = g[static_cast<std::size_t>(a)];
+            sa.erase(v);
+            for (const int b : nb) {
+                if (b != a) {
+                    sa.insert(b);
+                }
+            }
+        }
+        return nb;
+    };
+    // Lane groups (FeBlockStructure::LaneGroup) first: the paths of nodes with exactly two
+    // neighbours between two other nodes in the system (a disc's chain of beam nodes between
+    // its vertebrae), each eliminated from one end (its anchor; no fill but the coupling of each
+    // pivot's successor with the anchor), up to kLanes paths of one length side by side.
+    std::vector<int> laneOrder;
+    std::vector<int> groupLanes, groupSteps;
+    if (withLaneGroups) {
+        struct Run {
+            std::vector<int> nodes; // from the anchor's end
+        };
+        std::vector<Run> runs;
+        std::vector<char> seen(nn, 0);
+        auto interior = [&](int v) {
+            return inSystem[static_cast<std::size_t>(v)] &&
+                   graph[static_cast<std::size_t>(v)].size() == 2;
+        };
+        for (std::size_t v0 = 0; v0 < nn; ++v0) {
+            const int v = static_cast<int>(v0);
+            if (seen[v0] || !interior(v)) {
+                continue;
+            }
+            // Walk to both ends of v's path.
+            std::vector<int> path{v};
+            seen[v0] = 1;
+            std::array<int, 2> ends{-1, -1};
+            for (int side = 0; side < 2; ++side) {
+                int prev = v;
+                int cur = *std::next(graph[v0].begin(), side);
+                std::vector<int> part;
+                while (interior(cur) && !seen[static_cast<std::size_t>(cur)]) {
+                    seen[static_cast<std::size_t>(cur)] = 1;
+                    part.push_back(cur);
+                    const auto& nb = graph[static_cast<std::size_t>(cur)];
+                    const int next = *nb.begin() == prev ? *std::next(nb.begin()) : *nb.begin();
+                    prev = cur;
+                    cur = next;
+                }
+                ends[static_cast<std::size_t>(side)] = interior(cur) ? -1 : cur; // -1: a cycle
+                if (side == 0) {
+                    path.insert(path.begin(), part.rbegin(), part.rend());
+                } else {
+                    path.insert(path.end(), part.begin(), part.end());
+                }
+            }
+            if (ends[0] < 0 || ends[1] < 0 || ends[0] == ends[1]) {
+                continue; // a cycle, or a path closing on one node
+            }
+            if (ends[1] < ends[0]) { // from the end at the lower node number
+                std::reverse(path.begin(), path.end());
+            }
+            runs.push_back(Run{std::move(path)});
+        }
+        // Groups of up to kLanes runs of one length; a group of fewer than three runs is left
+        // to the node-by-node elimination (an 8-wide step costs about three single pivots).
+        std::stable_sort(runs.begin(), runs.end(), [](const Run& x, const Run& y) {
+            return x.nodes.size() > y.nodes.size();
+        });
+        constexpr std::size_t kMinLanes = 3;
+        for (std::size_t i = 0; i < runs.size();) {
+            std::size_t j = i;
+            while (j < runs.size() && runs[j].nodes.size() == runs[i].nodes.size() &&
+                   j - i < static_cast<std::size_t>(FeBlockStructure::kLanes)) {
+                ++j;
+            }
+            if (j - i >= kMinLanes) {
+                for (std::size_t k = 0; k < runs[i].nodes.size(); ++k) {
+                    for (std::size_t r = i; r < j; ++r) {
+                        laneOrder.push_back(runs[r].nodes[k]);
+                    }
+                }
+                groupLanes.push_back(static_cast<int>(j - i));
+                groupSteps.push_back(static_cast<int>(runs[i].nodes.size()));
+            }
+            i = j;
+        }
+        for (const int v : laneOrder) {
+            eliminateNode(adj, v);
+            done[static_cast<std::size_t>(v)] = 1;
+        }
+    }
+    // Minimum-degree elimination of the rest (exact degrees with fill; ties: alternately the
+    // highest and the lowest node index, so that chains of beam nodes go before the nodes they
+    // join and are eliminated from both ends at once: two independent halves meeting in the
+    // middle, same fill, which halves the dependency chain of their factorisation and solve).
     std::vector<int> mdOrder;
     for (bool highest = true;; highest = !highest) {
-        // Ties alternate between the highest and the lowest node index: a chain of beams is
-        // eliminated from both ends at once (two independent halves meeting in the middle, same
-        // fill), which halves the dependency chain of its factorisation and solve.
         std::size_t best = nn;
         for (std::size_t k = 0; k < nn; ++k) {
             const std::size_t v = highest ? nn - 1 - k : k;
@@ -555,47 +664,28 @@ void FeModel::buildBlockStructure() {
         }
         done[best] = 1;
         mdOrder.push_back(static_cast<int>(best));
-        const std::vector<int> nb(adj[best].begin(), adj[best].end());
-        for (const int a : nb) {
-            auto& sa = adj[static_cast<std::size_t>(a)];
-            sa.erase(static_cast<int>(best));
-            for (const int b : nb) {
-                if (b != a) {
-                    sa.insert(b);
-                }
-            }
-        }
+        eliminateNode(adj, static_cast<int>(best));
     }
-    // An equivalent order (same fill): the nodes sorted by their level in the elimination tree
-    // (leaves 0, a parent above all its children), ties by the minimum-degree position. Nodes of
-    // one level are independent, so consecutive eliminations (and solve steps) of independent
-    // chains interleave and the CPU overlaps their dependency chains.
+    // An equivalent order of the rest (same fill): its nodes sorted by their level in the
+    // elimination tree (leaves 0, a parent above all its children), ties by the minimum-degree
+    // position. Nodes of one level are independent, so consecutive eliminations (and solve
+    // steps) of independent chains interleave and the CPU overlaps their dependency chains.
     {
-        std::vector<int> mdPos(nn, -1);
-        for (std::size_t p = 0; p < mdOrder.size(); ++p) {
-            mdPos[static_cast<std::size_t>(mdOrder[p])] = static_cast<int>(p);
+        std::vector<int> full = laneOrder;
+        full.insert(full.end(), mdOrder.begin(), mdOrder.end());
+        std::vector<int> pos(nn, -1);
+        for (std::size_t p = 0; p < full.size(); ++p) {
+            pos[static_cast<std::size_t>(full[p])] = static_cast<int>(p);
         }
         std::vector<std::set<int>> g = graph;
         std::vector<int> level(nn, 0);
-        for (const int v : mdOrder) {
-            const auto& nb = g[static_cast<std::size_t>(v)];
-            // Parent: the first-eliminated later neighbour.
-            int parent = -1;
+        for (const int v : full) {
+            const std::vector<int> nb = eliminateNode(g, v);
+            int parent = -1; // the first-eliminated later neighbour
             for (const int a : nb) {
-                if (mdPos[static_cast<std::size_t>(a)] > mdPos[static_cast<std::size_t>(v)] &&
-                    (parent < 0 || mdPos[static_cast<std::size_t>(a)] <
-                                       mdPos[static_cast<std::size_t>(parent)])) {
+                if (parent < 0 ||
+                    pos[static_cast<std::size_t>(a)] < pos[static_cast<std::size_t>(parent)]) {
                     parent = a;
-                }
-            }
-            const std::vector<int> nbv(nb.begin(), nb.end());
-            for (const int a : nbv) {
-                auto& sa = g[static_cast<std::size_t>(a)];
-                sa.erase(v);
-                for (const int b2 : nbv) {
-                    if (b2 != a) {
-                        sa.insert(b2);
-                    }
                 }
             }
             if (parent >= 0) {
@@ -608,23 +698,15 @@ void FeModel::buildBlockStructure() {
             return level[static_cast<std::size_t>(x)] < level[static_cast<std::size_t>(y)];
         });
     }
+    bs.order = laneOrder;
+    bs.order.insert(bs.order.end(), mdOrder.begin(), mdOrder.end());
     // Symbolic elimination in that order: each node's later neighbours, fill included.
     std::vector<std::vector<int>> later; // per position
-    adj = graph;
-    for (const int v : mdOrder) {
-        bs.order.push_back(v);
-        const std::vector<int> nb(adj[static_cast<std::size_t>(v)].begin(),
-                                  adj[static_cast<std::size_t>(v)].end());
-        for (const int a : nb) {
-            auto& sa = adj[static_cast<std::size_t>(a)];
-            sa.erase(v);
-            for (const int b : nb) {
-                if (b != a) {
-                    sa.insert(b);
-                }
-            }
+    {
+        std::vector<std::set<int>> g = graph;
+        for (const int v : bs.order) {
+            later.push_back(eliminateNode(g, v));
         }
-        later.push_back(nb);
     }
     bs.positions = static_cast<int>(bs.order.size());
     bs.position.assign(nn, -1);
@@ -704,6 +786,81 @@ void FeModel::buildBlockStructure() {
             }
         }
         bs.maskStart.push_back(static_cast<int>(bs.maskBlock.size()));
+    }
+    // The lane groups' positions, checked against the structure (any mismatch: no groups).
+    int first = 0;
+    bs.laneAnchorSlot.clear();
+    bs.laneAnchorEdge.clear();
+    for (std::size_t g = 0; g < groupLanes.size(); ++g) {
+        FeBlockStructure::LaneGroup group;
+        group.first = first;
+        group.lanes = groupLanes[g];
+        group.steps = groupSteps[g];
+        bs.laneGroups.push_back(group);
+        first += group.lanes * group.steps;
+    }
+    bs.lanePositions = first;
+    // A lane pivot's only earlier neighbour is its run's previous pivot (the first has none).
+    std::vector<int> earlierNeighbours(static_cast<std::size_t>(bs.positions), 0);
+    for (const int q : bs.nbrPos) {
+        ++earlierNeighbours[static_cast<std::size_t>(q)];
+    }
+    bool lanesValid = true;
+    for (const FeBlockStructure::LaneGroup& g : bs.laneGroups) {
+        for (int p = g.first; p < g.first + g.lanes * g.steps; ++p) {
+            lanesValid = lanesValid && earlierNeighbours[static_cast<std::size_t>(p)] ==
+                                           (p < g.first + g.lanes ? 0 : 1);
+        }
+    }
+    for (const FeBlockStructure::LaneGroup& g : bs.laneGroups) {
+        for (int k = 0; k < g.steps && lanesValid; ++k) {
+            for (int l = 0; l < g.lanes && lanesValid; ++l) {
+                const int p = g.first + k * g.lanes + l;
+                const int s0 = bs.nbrStart[static_cast<std::size_t>(p)];
+                if (bs.nbrStart[static_cast<std::size_t>(p) + 1] - s0 != 2) {
+                    lanesValid = false;
+                    break;
+                }
+                const int q0 = bs.nbrPos[static_cast<std::size_t>(s0)];
+                const int q1 = bs.nbrPos[static_cast<std::size_t>(s0) + 1];
+                int slot = 1; // for the last pivot: the run's anchor, found from the previous
+                if (k + 1 < g.steps) {
+                    lanesValid = q0 == p + g.lanes && q1 >= bs.lanePositions;
+                } else {
+                    lanesValid = q0 >= bs.lanePositions && q1 >= bs.lanePositions;
+                }
+                if (k > 0 && lanesValid) {
+                    const int prev = p - g.lanes;
+                    const int anchor = bs.nbrPos[static_cast<std::size_t>(
+                        bs.nbrStart[static_cast<std::size_t>(prev)] +
+                        bs.laneAnchorSlot[static_cast<std::size_t>(prev)])];
+                    slot = anchor == q0 ? 0 : anchor == q1 ? 1 : -1;
+                    lanesValid = slot >= 0 && (k + 1 == g.steps || slot == 1);
+                }
+                if (!lanesValid) {
+                    break;
+                }
+                bs.laneAnchorSlot.push_back(slot);
+                const int anchorNode = bs.order[static_cast<std::size_t>(slot == 0 ? q0 : q1)];
+                bs.laneAnchorEdge.push_back(
+                    graph[static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)])].count(
+                        anchorNode) != 0
+                        ? 1
+                        : 0);
+            }
+        }
+    }
+    if (!lanesValid) {
+        buildBlockStructure(false);
+        return;
+    }
+    for (int p = 0; p < bs.lanePositions; ++p) {
+        const int s0 = bs.nbrStart[static_cast<std::size_t>(p)];
+        const int slot = bs.laneAnchorSlot[static_cast<std::size_t>(p)];
+        bs.laneNextBlock.push_back(bs.nbrBlock[static_cast<std::size_t>(s0 + 1 - slot)]);
+        bs.laneAnchorBlock.push_back(bs.laneAnchorEdge[static_cast<std::size_t>(p)] != 0
+                                         ? bs.nbrBlock[static_cast<std::size_t>(s0 + slot)]
+                                         : -1);
     }
 }
 

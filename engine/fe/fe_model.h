@@ -82,6 +82,30 @@ struct FeBlockStructure {
     std::vector<int> partialIndex; ///< per position: index into partialNodes, -1 if none
     /// Per partial node: the off-diagonal blocks touching it, with 1 if the node is the row node.
     std::vector<int> maskStart, maskBlock, maskRow;
+
+    /// Lane groups: independent runs of pivots eliminated side by side, one run per lane of an
+    /// 8-wide vector (BlockLdlt works on them in structure-of-arrays form). A run is a path of
+    /// pivots p_1 .. p_m, each with exactly two later neighbours: the next pivot of the run (for
+    /// p_m: a node outside the runs) and one anchor node common to the whole run (outside the
+    /// runs), whose only earlier neighbour is the previous pivot of the run (p_1 has none): the
+    /// half of a disc's chain of beam nodes from one vertebra to the middle, the vertebra being
+    /// the anchor. The groups' positions come first in the elimination order: group g's pivot k
+    /// of lane l is position first + k lanes + l.
+    struct LaneGroup {
+        int first = 0;
+        int lanes = 0; ///< runs in the group (<= kLanes; the other vector lanes idle)
+        int steps = 0; ///< pivots per run
+    };
+    static constexpr int kLanes = 8;
+    std::vector<LaneGroup> laneGroups;
+    int lanePositions = 0; ///< positions [0, lanePositions) belong to the lane groups
+    /// Per lane position: which of its two neighbours (0: the lower position) is the anchor.
+    std::vector<int> laneAnchorSlot;
+    /// Per lane position: 1 if its block with the anchor has element terms (else it is fill:
+    /// its value comes from the previous pivot of the run alone).
+    std::vector<char> laneAnchorEdge;
+    /// Per lane position: the block of its next neighbour, of its anchor (-1 if fill only).
+    std::vector<int> laneNextBlock, laneAnchorBlock;
 };
 
 struct FeTruss {
@@ -175,7 +199,7 @@ private:
     int m_freeCount = 0;
 
     void build();
-    void buildBlockStructure();
+    void buildBlockStructure(bool laneGroups = true);
     void checkConstrained() const;
 };
 

@@ -290,10 +290,16 @@ int phases(const std::string& which) {
                           },
                           0.5)
                           .perCpuSecond;
+    std::string groups;
+    for (const FeBlockStructure::LaneGroup& g : model->blocks.laneGroups) {
+        groups += (groups.empty() ? "" : ", ") + std::to_string(g.lanes) + " runs of " +
+                  std::to_string(g.steps);
+    }
     std::printf("%s: assembly %.1f us (forces only %.1f us), factorisation %.1f us, solve %.1f us "
-                "(CPU time); %d nodes in the system, %d blocks\n",
+                "(CPU time); %d nodes in the system, %d blocks; lane groups: %s (%d pivots)\n",
                 which.c_str(), 1e6 / ta, 1e6 / tr, 1e6 / tf - 1e6 / ta, 1e6 / ts,
-                model->blocks.positions, model->blocks.blockCount);
+                model->blocks.positions, model->blocks.blockCount,
+                groups.empty() ? "none" : groups.c_str(), model->blocks.lanePositions);
     return 0;
 }
 

@@ -6,7 +6,12 @@
 #include "engine/fe/fe_model.h"
 #include "engine/fe/spine_fe_model.h"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <ostream>
+#include <random>
+#include <string>
 
 namespace spine::engine {
 namespace {
@@ -53,6 +58,108 @@ TEST(SpineTangent, ChapterDiscretisationTangentIsConsistent) {
     EXPECT_NEAR(errors[1] / errors[0], 0.01, 0.002);
     EXPECT_NEAR(errors[2] / errors[1], 0.01, 0.002);
 }
+
+// The block LDL^T eliminates the disc chains side by side, one chain per vector lane
+// (FeBlockStructure::laneGroups). Its solution of the effective tangent K + 4/dt^2 M of an
+// implicit step (dt = 1 ms: well conditioned) must agree with a dense LU of the same matrix, with
+// the forward substitution inside the factorisation or after it, for chains of 1, 4 and 11
+// pivots, groups with idle lanes, a partially fixed disc node inside a chain, and the non-
+// symmetric tangent of a follower load (block LU, same elimination order).
+struct LaneCase {
+    int elementsPerDisc;
+    bool fixDiscNode;
+    bool follower;
+};
+
+void PrintTo(const LaneCase& c, std::ostream* os) {
+    *os << c.elementsPerDisc << " beams per disc" << (c.fixDiscNode ? ", a disc node fixed" : "")
+        << (c.follower ? ", follower load" : "");
+}
+
+class BlockSolverLanes : public ::testing::TestWithParam<LaneCase> {};
+
+TEST_P(BlockSolverLanes, SolvesLikeADenseLu) {
+    const LaneCase c = GetParam();
+    SpineFeOptions opt;
+    opt.elementsPerDisc = c.elementsPerDisc;
+    SpineFeModel m =
+        buildSpineFeModel(buildSpine(defaultSpineSpec()), SpineFeParameters::loadDefault(), opt);
+    m.fixPelvis();
+    FeForceSpec f;
+    f.at.node = m.nodeOf("T1");
+    f.force = Eigen::Vector3d(40.0, 0, 0);
+    f.follower = c.follower;
+    m.spec.forces.push_back(f);
+    if (c.fixDiscNode) { // the middle node of the L2-L3 disc: its rotations held
+        int node = -1;
+        for (std::size_t n = 0; n < m.spec.nodes.size(); ++n) {
+            if (m.spec.nodes[n].name ==
+                "L2-L3#" + std::to_string(std::max(1, c.elementsPerDisc / 2))) {
+                node = static_cast<int>(n);
+            }
+        }
+        ASSERT_GE(node, 0);
+        FeConstraintSpec fix;
+        fix.node = node;
+        fix.fixed = {false, false, false, true, true, true};
+        m.spec.constraints.push_back(fix);
+    }
+    auto model = FeModel::compile(m.spec);
+    ASSERT_GT(model->blocks.lanePositions, 0) << "the disc chains should go side by side";
+    EXPECT_EQ(model->nonSymmetricTangent, c.follower);
+
+    FeState st = FeState::initial(*model, 1.0);
+    FeWorkspace ws(*model);
+    FeAssembler::Options o;
+    o.massFactor = 4e6;
+    ASSERT_TRUE(FeAssembler::assemble(*model, st, ws, o));
+    const Eigen::MatrixXd K = FeAssembler::denseTangent(*model, ws);
+    Eigen::VectorXd b(model->dofCount());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    for (Eigen::Index i = 0; i < b.size(); ++i) {
+        b(i) = uni(rng);
+    }
+    FeConfiguration::maskFixed(*model, b);
+    Eigen::VectorXd bFree(model->freeDofCount());
+    for (int d = 0; d < model->dofCount(); ++d) {
+        const int q = model->dofToFree[static_cast<std::size_t>(d)];
+        if (q >= 0) {
+            bFree(q) = b(d);
+        }
+    }
+    const Eigen::VectorXd xFree = K.partialPivLu().solve(bFree);
+
+    Eigen::VectorXd fused = b;
+    ASSERT_TRUE(ws.blockSolver.factorizeAndSolve(model->blocks, fused));
+    ASSERT_TRUE(FeAssembler::assemble(*model, st, ws, o)); // the factorisation works in place
+    ASSERT_TRUE(ws.blockSolver.factorize(model->blocks));
+    Eigen::VectorXd separate = b;
+    ws.blockSolver.solveInPlace(model->blocks, separate);
+    double err = 0, errSeparate = 0, norm = 0;
+    for (int d = 0; d < model->dofCount(); ++d) {
+        const int q = model->dofToFree[static_cast<std::size_t>(d)];
+        if (q < 0) {
+            EXPECT_EQ(fused(d), 0.0) << "fixed DOF " << d;
+            continue;
+        }
+        err = std::max(err, std::abs(fused(d) - xFree(q)));
+        errSeparate = std::max(errSeparate, std::abs(separate(d) - xFree(q)));
+        norm = std::max(norm, std::abs(xFree(q)));
+    }
+    EXPECT_LT(err, 1e-10 * norm);
+    EXPECT_LT(errSeparate, 1e-10 * norm);
+}
+
+INSTANTIATE_TEST_SUITE_P(Discretisations, BlockSolverLanes,
+                         ::testing::Values(LaneCase{2, false, false}, LaneCase{5, false, false},
+                                           LaneCase{12, false, false}, LaneCase{12, true, false},
+                                           LaneCase{5, false, true}),
+                         [](const ::testing::TestParamInfo<LaneCase>& i) {
+                             return std::to_string(i.param.elementsPerDisc) + "BeamsPerDisc" +
+                                    (i.param.fixDiscNode ? "DiscNodeFixed" : "") +
+                                    (i.param.follower ? "FollowerLoad" : "");
+                         });
 
 } // namespace
 } // namespace spine::engine

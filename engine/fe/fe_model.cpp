@@ -610,8 +610,15 @@ void FeModel::buildBlockStructure(bool withLaneGroups) {
                     path.insert(path.end(), part.begin(), part.end());
                 }
             }
-            if (ends[0] < 0 || ends[1] < 0 || ends[0] == ends[1]) {
-                continue; // a cycle, or a path closing on one node
+            if (ends[0] < 0 || ends[1] < 0) {
+                continue; // a cycle
+            }
+            if (ends[0] == ends[1]) { // a loop through one node: its last node closes it
+                if (path.size() < 2) {
+                    continue;
+                }
+                ends[1] = path.back();
+                path.pop_back();
             }
             if (ends[1] < ends[0]) { // from the end at the lower node number
                 std::reverse(path.begin(), path.end());

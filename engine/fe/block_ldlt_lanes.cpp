@@ -202,46 +202,65 @@ SPINE_FE_INLINE void laneForward(const V8* __restrict F, const StepPointers& ptr
 // One step: factor of the eight pivots into F, Schur updates into the carry. False if a pivot
 // is zero or not finite.
 SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c, V8* __restrict F) {
-    // L D L^T of the pivot block (left-looking, with the unscaled columns U = L D).
-    V8 raw[36];
-    loadBlockTransposed(ptr.diag, raw);
+    // L D L^T of the pivot block, right-looking on its lower triangle (21 vectors, which stay
+    // in registers). Its entries come from the transposed tiles 0, 8, 16 and 28 of the blocks.
     V8 a[21];
+    {
+        V8 t[8];
+        loadTransposed(ptr.diag, 0, t);
 #pragma GCC unroll 6
-    for (int j = 0; j < 6; ++j) {
-#pragma GCC unroll 6
-        for (int i = j; i < 6; ++i) {
-            a[lower(i, j)] = raw[6 * j + i];
-            if (!first) {
-                a[lower(i, j)] += c.dn[lower(i, j)];
-            }
+        for (int i = 0; i < 6; ++i) {
+            a[lower(i, 0)] = t[i];
+        }
+        a[lower(1, 1)] = t[7];
+        loadTransposed(ptr.diag, 8, t);
+#pragma GCC unroll 4
+        for (int i = 2; i < 6; ++i) {
+            a[lower(i, 1)] = t[i - 2];
+        }
+        a[lower(2, 2)] = t[6];
+        a[lower(3, 2)] = t[7];
+        loadTransposed(ptr.diag, 16, t);
+        a[lower(4, 2)] = t[0];
+        a[lower(5, 2)] = t[1];
+        a[lower(3, 3)] = t[5];
+        a[lower(4, 3)] = t[6];
+        a[lower(5, 3)] = t[7];
+        loadTransposed(ptr.diag, 28, t);
+        a[lower(4, 4)] = t[0];
+        a[lower(5, 4)] = t[1];
+        a[lower(5, 5)] = t[7];
+    }
+    if (!first) {
+#pragma GCC unroll 21
+        for (int e = 0; e < 21; ++e) {
+            a[e] += c.dn[e];
         }
     }
-    V8 Lf[6][6]; // [column][row]
-    V8 Uf[6][6];
     V8 dinv[6];
     V8 check = V8{};
 #pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        V8 d = a[lower(j, j)];
-#pragma GCC unroll 6
-        for (int k = 0; k < j; ++k) {
-            d -= Uf[k][j] * Lf[k][j];
-        }
+        const V8 d = a[lower(j, j)];
         dinv[j] = 1.0 / d;
         check += dinv[j] * 0.0 + d * 0.0;
         F[kOffDinv + j] = dinv[j];
+        V8 l[6];
 #pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
-            V8 v = a[lower(i, j)];
+            l[i] = a[lower(i, j)] * dinv[j];
+            F[kOffL + strict(i, j)] = l[i];
+        }
+        // Trailing update with the unscaled column: a(i, q) -= L(i, j) D_j L(q, j).
 #pragma GCC unroll 6
-            for (int k = 0; k < j; ++k) {
-                v -= Uf[k][i] * Lf[k][j];
+        for (int q = j + 1; q < 6; ++q) {
+#pragma GCC unroll 6
+            for (int i = q; i < 6; ++i) {
+                a[lower(i, q)] -= l[i] * a[lower(q, j)];
             }
-            Uf[j][i] = v;
-            Lf[j][i] = v * dinv[j];
-            F[kOffL + strict(i, j)] = Lf[j][i];
         }
     }
+    const V8* Lf = F + kOffL;
     // V = A L^-T for the next and the anchor blocks (column j: A(:, j) - sum_m<j L(j, m) V(:, m)).
     V8* Vn = F + kOffVn;
     V8* Va = F + kOffVa;
@@ -268,8 +287,8 @@ SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
             V8 an = Va[6 * j + i];
 #pragma GCC unroll 6
             for (int m = 0; m < j; ++m) {
-                n -= Lf[m][j] * Vn[6 * m + i];
-                an -= Lf[m][j] * Va[6 * m + i];
+                n -= Lf[strict(j, m)] * Vn[6 * m + i];
+                an -= Lf[strict(j, m)] * Va[6 * m + i];
             }
             Vn[6 * j + i] = n;
             Va[6 * j + i] = an;

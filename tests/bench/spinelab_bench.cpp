@@ -27,6 +27,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <functional>
 #include <memory>
@@ -231,13 +232,34 @@ int table(double seconds, const std::string& filter) {
     return 0;
 }
 
-FeModelSpec named(const std::string& which) {
-    return which == "cantilever473" ? cantilever(473) : spine(28);
+// --phases / --profile models: spine (28 beams per disc), spineN (N beams per disc),
+// cantileverN (N nodes). False if the name is none of these.
+bool named(const std::string& which, FeModelSpec& out) {
+    auto count = [&](const std::string& prefix, int& n) {
+        if (which.rfind(prefix, 0) != 0 || which.size() == prefix.size() ||
+            which.find_first_not_of("0123456789", prefix.size()) != std::string::npos ||
+            which.size() > prefix.size() + 5) {
+            return false;
+        }
+        n = std::stoi(which.substr(prefix.size()));
+        return n >= 2;
+    };
+    int n = 0;
+    if (which == "spine") {
+        out = spine(28);
+    } else if (count("spine", n)) {
+        out = spine(n);
+    } else if (count("cantilever", n)) {
+        out = cantilever(n);
+    } else {
+        return false;
+    }
+    return true;
 }
 
 // STEPS steps of one model and nothing else, for valgrind --tool=callgrind.
-int profile(const std::string& which, int steps, bool explicitStep) {
-    Stepper s(named(which));
+int profile(const std::string& which, const FeModelSpec& spec, int steps, bool explicitStep) {
+    Stepper s(spec);
     double sum = 0;
     if (explicitStep) {
         s.explicitStep->initialize(s.explicitState, *s.ws);
@@ -262,8 +284,8 @@ int profile(const std::string& which, int steps, bool explicitStep) {
 
 // The cost of the parts of one implicit step (assembly with tangent, block factorisation,
 // solve), each repeated on the same data.
-int phases(const std::string& which) {
-    auto model = FeModel::compile(named(which));
+int phases(const std::string& which, const FeModelSpec& spec) {
+    auto model = FeModel::compile(spec);
     FeWorkspace ws(*model);
     FeState s = FeState::initial(*model, 1.0);
     FeAssembler::Options opt;
@@ -341,14 +363,44 @@ int gbench(int argc, char** argv) {
 
 } // namespace
 
+constexpr const char* kUsage =
+    "usage: spinelab-bench [SECONDS [FILTER]]   the table: implicit and explicit steps per second\n"
+    "                                           of each model (SECONDS per row and kind, default "
+    "1;\n"
+    "                                           FILTER: only the rows whose name contains it)\n"
+    "       spinelab-bench --phases MODEL       assembly, factorisation and solve of one implicit\n"
+    "                                           step (MODEL: spine = spine28, spineN: N beams per\n"
+    "                                           disc, cantileverN: N nodes)\n"
+    "       spinelab-bench --profile MODEL STEPS [explicit]   STEPS steps, for valgrind/perf\n"
+    "       spinelab-bench --gbench [Google Benchmark options]\n";
+
 int main(int argc, char** argv) {
     const std::string first = argc > 1 ? argv[1] : "";
-    if (argc >= 4 && first == "--profile") {
-        return profile(argv[2], std::stoi(argv[3]),
-                       argc >= 5 && std::string(argv[4]) == "explicit");
+    if (first == "--help" || first == "-h") {
+        std::fputs(kUsage, stdout);
+        return 0;
     }
-    if (argc >= 3 && first == "--phases") {
-        return phases(argv[2]);
+    if (first == "--profile" || first == "--phases") {
+        const std::string model = argc > 2 ? argv[2] : "";
+        FeModelSpec spec;
+        if (!named(model, spec)) {
+            std::fprintf(stderr,
+                         "spinelab-bench: %s needs a model: spine, spineN (N beams per disc) or "
+                         "cantileverN (N nodes)\n%s",
+                         first.c_str(), kUsage);
+            return 2;
+        }
+        if (first == "--phases") {
+            return phases(model, spec);
+        }
+        char* end = nullptr;
+        const long steps = argc > 3 ? std::strtol(argv[3], &end, 10) : 0;
+        if (argc <= 3 || *end != '\0' || steps < 1 || steps > 100000000) {
+            std::fprintf(stderr, "spinelab-bench: --profile needs a number of steps\n%s", kUsage);
+            return 2;
+        }
+        return profile(model, spec, static_cast<int>(steps),
+                       argc >= 5 && std::string(argv[4]) == "explicit");
     }
     if (first == "--gbench") {
 #if defined(SPINELAB_HAVE_GBENCH)
@@ -359,5 +411,15 @@ int main(int argc, char** argv) {
         return 2;
 #endif
     }
-    return table(argc > 1 ? std::stod(argv[1]) : 1.0, argc > 2 ? argv[2] : "");
+    double seconds = 1.0;
+    if (argc > 1) {
+        char* end = nullptr;
+        seconds = std::strtod(argv[1], &end);
+        if (end == argv[1] || *end != '\0' || !(seconds > 0) || seconds > 3600) {
+            std::fprintf(stderr, "spinelab-bench: '%s' is not a number of seconds per row\n%s",
+                         argv[1], kUsage);
+            return 2;
+        }
+    }
+    return table(seconds, argc > 2 ? argv[2] : "");
 }

@@ -308,11 +308,15 @@ void BlockLdlt::allocate(const FeBlockStructure& s, bool nonSymmetric) {
 
 void BlockLdlt::setZero() {
     simd::zero(m_blocks.front().data(), 36 * m_blocks.size());
+    std::fill(m_laneInputStorage.begin(), m_laneInputStorage.end(), 0.0);
 }
 
 void BlockLdlt::scale(double factor) {
     for (Matrix6d& b : m_blocks) {
         b *= factor;
+    }
+    for (double& v : m_laneInputStorage) {
+        v *= factor;
     }
 }
 
@@ -333,7 +337,7 @@ void BlockLdlt::multiply(const FeBlockStructure& s, const Eigen::VectorXd& v,
     };
     for (int p = 0; p < s.positions; ++p) {
         const auto i = static_cast<Eigen::Index>(6 * s.order[static_cast<std::size_t>(p)]);
-        out.segment<6>(i).noalias() = m_blocks[static_cast<std::size_t>(p)] * vOf(p);
+        out.segment<6>(i).noalias() = assembled(p) * vOf(p);
     }
     for (int p = 0; p < s.positions; ++p) {
         const auto i = static_cast<Eigen::Index>(6 * s.order[static_cast<std::size_t>(p)]);
@@ -342,8 +346,7 @@ void BlockLdlt::multiply(const FeBlockStructure& s, const Eigen::VectorXd& v,
              k < s.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
             const int q = s.nbrPos[static_cast<std::size_t>(k)];
             const auto a = static_cast<Eigen::Index>(6 * s.order[static_cast<std::size_t>(q)]);
-            const Matrix6d& B =
-                m_blocks[static_cast<std::size_t>(s.nbrBlock[static_cast<std::size_t>(k)])];
+            const Matrix6d B = assembled(s.nbrBlock[static_cast<std::size_t>(k)]);
             out.segment<6>(a).noalias() += B * vi;
             out.segment<6>(i).noalias() += B.transpose() * vOf(q);
         }

@@ -35,6 +35,21 @@ public:
     const double* block(int b) const { return m_blocks[static_cast<std::size_t>(b)].data(); }
     Matrix6d& matrix(int b) { return m_blocks[static_cast<std::size_t>(b)]; }
     const Matrix6d& matrix(int b) const { return m_blocks[static_cast<std::size_t>(b)]; }
+    /// Block b of the assembled tangent (before factorize()): the node block plus, for the
+    /// pivot and next blocks of an assembled lane group, its part in the lane input.
+    Matrix6d assembled(int b) const;
+
+    /// The assembled lane groups' input (FeBlockStructure::LaneGroup::assembled), per step of
+    /// all groups: the pivot blocks (36 entries) and their blocks with the next pivots (36), each
+    /// entry a vector of kLanes doubles (lane l: run l), 64-byte aligned.
+    double* laneInput() { return laneInputData(); }
+    /// Where lane input entry 0 of block b is (entry e at + 8 e), -1 if b has none.
+    int laneInputIndex(int b) const {
+        return b < static_cast<int>(m_laneInputOf.size())
+                   ? m_laneInputOf[static_cast<std::size_t>(b)]
+                   : -1;
+    }
+    static constexpr int kLaneInputStep = 2 * 36 * 8; ///< doubles per step of the lane input
 
     /// Zeroes every block (before an assembly).
     void setZero();
@@ -70,6 +85,8 @@ private:
     void backwardLanes(const FeBlockStructure& s, double* x) const;
     double* laneData();
     const double* laneData() const;
+    double* laneInputData();
+    const double* laneInputData() const;
 
     bool m_nonSymmetric = false;
     bool m_avx512 = false;
@@ -83,6 +100,8 @@ private:
     /// Lane groups: per step, the factor of its pivots and the forward substitution's u in
     /// 8-wide vectors (64-byte aligned inside the vector); an idle lane's pivot, blocks and x.
     std::vector<double> m_laneStorage;
+    std::vector<double> m_laneInputStorage;
+    std::vector<int> m_laneInputOf; ///< per block: index into the lane input, -1 if none
     std::array<double, 36> m_identity{};
     std::array<double, 36> m_zeroBlock{};
     std::array<double, 6> m_dummyX{};

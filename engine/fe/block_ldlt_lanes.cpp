@@ -95,7 +95,10 @@ struct StepPointers {
     const double* next[kL];   ///< block (next, pivot)
     const double* anchor[kL]; ///< block (anchor, pivot), or the zero block if it is fill
     const double* x[kL];
-    bool anchorTerms = false; ///< some lane's anchor block has element terms
+    bool anchorTerms = false;   ///< some lane's anchor block has element terms
+    bool diagTerms = true;      ///< load the node blocks diag[] (else only the lane input)
+    const V8* inDiag = nullptr; ///< an assembled group's input: pivot blocks
+    const V8* inNext = nullptr; ///< and blocks with the next pivots (not at a run's end)
 };
 
 } // namespace
@@ -108,12 +111,53 @@ const double* BlockLdlt::laneData() const {
     return const_cast<BlockLdlt*>(this)->laneData();
 }
 
+double* BlockLdlt::laneInputData() {
+    double* p = m_laneInputStorage.data();
+    return p + (64 - reinterpret_cast<std::uintptr_t>(p) % 64) % 64 / sizeof(double);
+}
+const double* BlockLdlt::laneInputData() const {
+    return const_cast<BlockLdlt*>(this)->laneInputData();
+}
+
+BlockLdlt::Matrix6d BlockLdlt::assembled(int b) const {
+    Matrix6d m = m_blocks[static_cast<std::size_t>(b)];
+    const int i = laneInputIndex(b);
+    if (i >= 0) {
+        const double* in = laneInputData() + i;
+        for (int e = 0; e < 36; ++e) {
+            m.data()[e] += in[8 * e];
+        }
+    }
+    return m;
+}
+
 void BlockLdlt::allocateLanes(const FeBlockStructure& s) {
     int steps = 0;
+    bool assembled = false;
     for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
         steps += g.steps;
+        assembled = assembled || g.assembled;
     }
     m_laneStorage.assign(static_cast<std::size_t>(steps * kStepVectors * kL + 8), 0.0);
+    m_laneInputStorage.assign(assembled ? static_cast<std::size_t>(steps * kLaneInputStep + 8) : 0,
+                              0.0);
+    m_laneInputOf.assign(assembled ? static_cast<std::size_t>(s.blockCount) : 0, -1);
+    for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
+        if (!g.assembled) {
+            continue;
+        }
+        for (int k = 0; k < g.steps; ++k) {
+            const int base = (g.firstStep + k) * kLaneInputStep;
+            for (int l = 0; l < g.lanes; ++l) {
+                const int p = g.first + k * g.lanes + l;
+                m_laneInputOf[static_cast<std::size_t>(p)] = base + l;
+                if (k + 1 < g.steps) {
+                    m_laneInputOf[static_cast<std::size_t>(
+                        s.laneNextBlock[static_cast<std::size_t>(p)])] = base + 36 * kL + l;
+                }
+            }
+        }
+    }
     m_identity.fill(0.0);
     for (int i = 0; i < 6; ++i) {
         m_identity[static_cast<std::size_t>(7 * i)] = 1.0;
@@ -126,10 +170,21 @@ namespace {
 
 // The pointers of step k of group g (idle lanes: the identity pivot, zero blocks).
 SPINE_FE_INLINE void stepPointers(const FeBlockStructure& s, const FeBlockStructure::LaneGroup& g,
-                                  int k, const double* blocks, const double* x,
+                                  int k, const double* blocks, const double* input, const double* x,
                                   const double* identity, const double* zero, const double* dummyX,
                                   StepPointers& out) {
     out.anchorTerms = false;
+    out.diagTerms = true;
+    out.inDiag = nullptr;
+    out.inNext = nullptr;
+    if (g.assembled) {
+        out.inDiag =
+            reinterpret_cast<const V8*>(input + (g.firstStep + k) * BlockLdlt::kLaneInputStep);
+        if (k + 1 < g.steps) {
+            out.inNext = out.inDiag + 36;
+        }
+        out.diagTerms = g.lanes < kL; // the idle lanes' identity pivots
+    }
     const int p0 = g.first + k * g.lanes;
     const int* next = s.laneNextBlock.data() + p0;
     const int* anchor = s.laneAnchorBlock.data() + p0;
@@ -137,7 +192,12 @@ SPINE_FE_INLINE void stepPointers(const FeBlockStructure& s, const FeBlockStruct
 #pragma GCC unroll 8
     for (int l = 0; l < kL; ++l) {
         if (l < g.lanes) {
-            out.diag[l] = blocks + 36 * (p0 + l);
+            if (g.assembled && !s.laneDiagTerms[static_cast<std::size_t>(p0 + l)]) {
+                out.diag[l] = zero;
+            } else {
+                out.diag[l] = blocks + 36 * (p0 + l);
+                out.diagTerms = true;
+            }
             out.next[l] = blocks + 36 * next[l];
             out.anchor[l] = anchor[l] >= 0 ? blocks + 36 * anchor[l] : zero;
             out.anchorTerms = out.anchorTerms || anchor[l] >= 0;
@@ -205,7 +265,12 @@ SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
     // L D L^T of the pivot block, right-looking on its lower triangle (21 vectors, which stay
     // in registers). Its entries come from the transposed tiles 0, 8, 16 and 28 of the blocks.
     V8 a[21];
-    {
+    if (!ptr.diagTerms) {
+#pragma GCC unroll 21
+        for (int e = 0; e < 21; ++e) {
+            a[e] = V8{};
+        }
+    } else {
         V8 t[8];
         loadTransposed(ptr.diag, 0, t);
 #pragma GCC unroll 6
@@ -230,6 +295,15 @@ SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
         a[lower(4, 4)] = t[0];
         a[lower(5, 4)] = t[1];
         a[lower(5, 5)] = t[7];
+    }
+    if (ptr.inDiag != nullptr) {
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) {
+#pragma GCC unroll 6
+            for (int i = j; i < 6; ++i) {
+                a[lower(i, j)] += ptr.inDiag[6 * j + i];
+            }
+        }
     }
     if (!first) {
 #pragma GCC unroll 21
@@ -264,7 +338,14 @@ SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
     // V = A L^-T for the next and the anchor blocks (column j: A(:, j) - sum_m<j L(j, m) V(:, m)).
     V8* Vn = F + kOffVn;
     V8* Va = F + kOffVa;
-    loadBlockTransposed(ptr.next, Vn);
+    if (ptr.inNext != nullptr) {
+#pragma GCC unroll 36
+        for (int e = 0; e < 36; ++e) {
+            Vn[e] = ptr.inNext[e];
+        }
+    } else {
+        loadBlockTransposed(ptr.next, Vn);
+    }
     if (ptr.anchorTerms) {
         loadBlockTransposed(ptr.anchor, Va);
         if (!first) {
@@ -403,12 +484,13 @@ SPINE_FE_HOT
 bool BlockLdlt::factorizeLanes(const FeBlockStructure& s, double* x) {
     V8* F = reinterpret_cast<V8*>(laneData());
     const double* blocks = m_blocks.front().data();
+    const double* input = laneInputData();
     LaneCarry c;
     StepPointers ptr;
     for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
         for (int k = 0; k < g.steps; ++k, F += kStepVectors) {
-            stepPointers(s, g, k, blocks, x, m_identity.data(), m_zeroBlock.data(), m_dummyX.data(),
-                         ptr);
+            stepPointers(s, g, k, blocks, input, x, m_identity.data(), m_zeroBlock.data(),
+                         m_dummyX.data(), ptr);
             if (!laneStep(ptr, k == 0, c, F)) {
                 return false;
             }
@@ -433,12 +515,13 @@ SPINE_FE_HOT
 void BlockLdlt::forwardLanes(const FeBlockStructure& s, double* x) const {
     const V8* F = reinterpret_cast<const V8*>(laneData());
     const double* blocks = m_blocks.front().data();
+    const double* input = laneInputData();
     LaneCarry c;
     StepPointers ptr;
     for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
         for (int k = 0; k < g.steps; ++k, F += kStepVectors) {
-            stepPointers(s, g, k, blocks, x, m_identity.data(), m_zeroBlock.data(), m_dummyX.data(),
-                         ptr);
+            stepPointers(s, g, k, blocks, input, x, m_identity.data(), m_zeroBlock.data(),
+                         m_dummyX.data(), ptr);
             if (k == 0) {
                 for (V8& v : c.xa) {
                     v = V8{};

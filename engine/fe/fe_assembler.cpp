@@ -315,10 +315,45 @@ SPINE_FE_INLINE void offsetChordTangent(const BeamChordTangent& H, const Vector3
 
 // Four beams without offsets: the chord kernel on vector lanes (beam_kernel.h), then per beam the
 // forces and the scatter of its tangent.
+// The tangent of four lane beams (FeLaneBeamBatch: no offsets, end 0 at the pivots of a lane
+// group's step k, end 1 at those of step k + 1) straight from the kernel's lanes into the
+// group's structure-of-arrays input, entry by entry (the node blocks as in scatterChord): the
+// pivot blocks of step k (stored at the group's first step, else added to), their blocks with
+// the next pivots and the pivot blocks of step k + 1 (stored).
+SPINE_FE_INLINE void laneScatter(const kernel::BeamOut<D4>& out, const FeLaneBeamBatch& lb,
+                                 double cK, BlockLdlt& K) {
+    double* d0 = K.laneInput() + lb.step * BlockLdlt::kLaneInputStep + 4 * lb.half;
+    double* b0 = d0 + 36 * 8;
+    double* d1 = d0 + BlockLdlt::kLaneInputStep;
+    const V4 w = cK * load4(lb.laneMask.data());
+    const V4 mw = -w;
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) {
+        const bool force = j < 3; // a translation column
+#pragma GCC unroll 6
+        for (int i = 0; i < 6; ++i) {
+            const bool top = i < 3;
+            const int r = top ? i : i - 3;
+            const int e = 8 * (6 * j + i);
+            // end 0: [Hdd -Hd1; -H1d H11]; end 1: [Hdd Hd2; H2d H22]; rows end 1: [-Hdd Hd1'; ...]
+            const V4 v0 = out.H[j][(top ? 0 : 3) + r] * (top == force ? w : mw);
+            const V4 v1 = out.H[force ? j : j + 3][(top ? 0 : 6) + r] * w;
+            const V4 vo = out.H[j][(top ? 0 : 6) + r] * (force ? mw : w);
+            if (lb.firstOfRun) {
+                store4(d0 + e, v0);
+            } else {
+                store4(d0 + e, load4(d0 + e) + v0);
+            }
+            store4(d1 + e, v1);
+            store4(b0 + e, vo);
+        }
+    }
+}
+
 SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& state,
-                                       const FeBeamBatch& batch, bool tangent, double cK,
-                                       double* fint, double& strain, double& forceScale2,
-                                       BlockLdlt& K) {
+                                       const FeBeamBatch& batch, const FeLaneBeamBatch* lane,
+                                       bool tangent, double cK, double* fint, double& strain,
+                                       double& forceScale2, BlockLdlt& K) {
     using kernel::Vec3;
     alignas(32) double g[15][4]; // d, t12, t13, t22, t23 by component, lane = beam
     Vector3d rho[4][2];          // world offsets of the ends (beams with offsets)
@@ -383,7 +418,7 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
         kernel::beam<D4, false>(in, out);
     }
     alignas(32) BeamChordTangent H[4];
-    if (tangent) {
+    if (tangent && lane == nullptr) {
         for (int q = 0; q < 9; ++q) {
             for (int bl = 0; bl < 3; ++bl) {
                 V4 x0 = out.H[q][3 * bl];
@@ -422,7 +457,7 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
             f1[k] += gd(k);
             f1[3 + k] += m1(k);
         }
-        if (tangent) {
+        if (tangent && lane == nullptr) {
             const FeElementBlocks& eb = model.beamBlocks[static_cast<std::size_t>(e)];
             if (!off0 && !off1) {
                 scatterChord(H[l], eb, cK, K);
@@ -432,6 +467,9 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
                 scatterChord(P, eb, cK, K);
             }
         }
+    }
+    if (tangent && lane != nullptr) {
+        laneScatter(out, *lane, cK, K);
     }
 }
 
@@ -452,7 +490,11 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
 
     // Beams four at a time (one per vector lane): those without offsets first, then those with.
     for (const FeBeamBatch& batch : model.beamBatches) {
-        assembleBeamBatch(model, state, batch, tangent, cK, fint, strain, forceScale2, K);
+        assembleBeamBatch(model, state, batch, nullptr, tangent, cK, fint, strain, forceScale2, K);
+    }
+    // The lane groups' beams, straight into their input (in the order of the steps).
+    for (const FeLaneBeamBatch& lb : model.laneBeamBatches) {
+        assembleBeamBatch(model, state, lb.batch, &lb, tangent, cK, fint, strain, forceScale2, K);
     }
     // Trusses: chord tangent k (3x3) only.
     Matrix3d kt = Matrix3d::Zero();
@@ -668,9 +710,32 @@ void FeAssembler::recordImplicitEvaluation(const FeState& state, FeWorkspace& ws
 SPINE_FE_HOT void FeAssembler::addMassToTangent(const FeModel& model, const FeState& state,
                                                 double cM, FeWorkspace& ws) {
     const FeBlockStructure& bs = model.blocks;
+    BlockLdlt& K = ws.blockSolver;
     for (int p = 0; p < bs.positions; ++p) {
         const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
-        double* b = ws.blockSolver.block(p);
+        const int li = K.laneInputIndex(p);
+        if (li >= 0) { // an assembled lane group's pivot: into its input (entry e at 8 e)
+            double* b = K.laneInput() + li;
+            const double m = cM * model.mass[n];
+            b[0] += m;
+            b[8 * 7] += m;
+            b[8 * 14] += m;
+            const double j = model.isotropicInertia[n];
+            if (j >= 0) {
+                b[8 * 21] += cM * j;
+                b[8 * 28] += cM * j;
+                b[8 * 35] += cM * j;
+            } else {
+                const Matrix3d Jw = state.R[n] * model.inertiaBody[n] * state.R[n].transpose();
+                for (int c = 0; c < 3; ++c) {
+                    for (int r = 0; r < 3; ++r) {
+                        b[8 * (6 * (3 + c) + 3 + r)] += cM * Jw(r, c);
+                    }
+                }
+            }
+            continue;
+        }
+        double* b = K.block(p);
         const double m = cM * model.mass[n];
         b[0] += m;
         b[7] += m;
@@ -743,13 +808,13 @@ Eigen::MatrixXd FeAssembler::denseTangent(const FeModel& model, const FeWorkspac
     };
     for (int p = 0; p < bs.positions; ++p) {
         const int n = bs.order[static_cast<std::size_t>(p)];
-        put(n, n, ws.blockSolver.matrix(p));
+        put(n, n, ws.blockSolver.assembled(p));
         for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
              k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
             const int a =
                 bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
-            const BlockLdlt::Matrix6d& B =
-                ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]);
+            const BlockLdlt::Matrix6d B =
+                ws.blockSolver.assembled(bs.nbrBlock[static_cast<std::size_t>(k)]);
             put(a, n, B);
             put(n, a, B.transpose());
         }
@@ -780,12 +845,12 @@ void FeAssembler::fillSparseTangent(const FeModel& model, FeWorkspace& ws) {
     };
     for (int p = 0; p < bs.positions; ++p) {
         const int n = bs.order[static_cast<std::size_t>(p)];
-        put(n, n, ws.blockSolver.matrix(p), false);
+        put(n, n, ws.blockSolver.assembled(p), false);
         for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
              k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
             const int a =
                 bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
-            put(a, n, ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
+            put(a, n, ws.blockSolver.assembled(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
         }
     }
 }

@@ -80,12 +80,12 @@ double FeExplicitIntegrator::stableTimeStep(const FeModel& model, const FeState&
     };
     for (int p = 0; p < bs.positions; ++p) {
         const int n = bs.order[static_cast<std::size_t>(p)];
-        add(n, n, ws.blockSolver.matrix(p), false);
+        add(n, n, ws.blockSolver.assembled(p), false);
         for (int k = bs.nbrStart[static_cast<std::size_t>(p)];
              k < bs.nbrStart[static_cast<std::size_t>(p) + 1]; ++k) {
             const int a =
                 bs.order[static_cast<std::size_t>(bs.nbrPos[static_cast<std::size_t>(k)])];
-            add(a, n, ws.blockSolver.matrix(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
+            add(a, n, ws.blockSolver.assembled(bs.nbrBlock[static_cast<std::size_t>(k)]), true);
         }
     }
     const double lambda = row.maxCoeff();

@@ -392,13 +392,19 @@ void FeModel::build() {
             }
         }
     }
+    nonSymmetricTangent = !moments.empty();
+    for (const FeForce& f : forces) {
+        nonSymmetricTangent = nonSymmetricTangent || f.follower;
+    }
     buildBlockStructure();
+    std::vector<char> laneBeam(beams.size(), 0);
+    buildLaneAssembly(laneBeam);
     beamBatches.clear();
     for (const bool withOffsets : {false, true}) {
         bool open = false;
         for (std::size_t e = 0; e < beams.size(); ++e) {
             const FeBeam& b = beams[e];
-            if ((b.offset[0] || b.offset[1]) != withOffsets) {
+            if ((b.offset[0] || b.offset[1]) != withOffsets || laneBeam[e]) {
                 continue;
             }
             if (!open || beamBatches.back().count == 4) {
@@ -409,7 +415,7 @@ void FeModel::build() {
             batch.beam[static_cast<std::size_t>(batch.count++)] = static_cast<int>(e);
         }
     }
-    for (FeBeamBatch& batch : beamBatches) {
+    auto fillBatch = [this](FeBeamBatch& batch) {
         for (int l = 0; l < 4; ++l) {
             const int e = batch.beam[static_cast<std::size_t>(std::min(l, batch.count - 1))];
             batch.beam[static_cast<std::size_t>(l)] = e;
@@ -419,6 +425,12 @@ void FeModel::build() {
                 batch.stiffness[static_cast<std::size_t>(q)][static_cast<std::size_t>(l)] = v[q];
             }
         }
+    };
+    for (FeBeamBatch& batch : beamBatches) {
+        fillBatch(batch);
+    }
+    for (FeLaneBeamBatch& lb : laneBeamBatches) {
+        fillBatch(lb.batch);
     }
     // First writes of the assembly (in its order: the batches lane by lane, then the trusses):
     // a beam that first touches a block stores into it (every beam scatters through the chord
@@ -493,12 +505,10 @@ void FeModel::build() {
             anisotropicNodes.push_back(static_cast<int>(n));
         }
     }
-    nonSymmetricTangent = !moments.empty();
-    for (const FeForce& f : forces) {
-        nonSymmetricTangent = nonSymmetricTangent || f.follower;
-    }
     // The lane groups' fill blocks with their anchors are never read nor written by the
-    // symmetric factorisation (it carries them in vectors): they stay zero, not zeroed per step.
+    // symmetric factorisation (it carries them in vectors): they stay zero, not zeroed per step;
+    // so do the node blocks of an assembled group's pivots that only its beams and masses touch
+    // (those go to the group's input) and their blocks with the next pivot.
     if (!nonSymmetricTangent) {
         std::vector<char> laneFill(static_cast<std::size_t>(blocks.blockCount), 0);
         for (int p = 0; p < blocks.lanePositions; ++p) {
@@ -506,6 +516,23 @@ void FeModel::build() {
                 const int s0 = blocks.nbrStart[static_cast<std::size_t>(p)];
                 laneFill[static_cast<std::size_t>(blocks.nbrBlock[static_cast<std::size_t>(
                     s0 + blocks.laneAnchorSlot[static_cast<std::size_t>(p)])])] = 1;
+            }
+        }
+        for (const FeBlockStructure::LaneGroup& g : blocks.laneGroups) {
+            if (!g.assembled) {
+                continue;
+            }
+            for (int k = 0; k < g.steps; ++k) {
+                for (int l = 0; l < g.lanes; ++l) {
+                    const int p = g.first + k * g.lanes + l;
+                    if (!blocks.laneDiagTerms[static_cast<std::size_t>(p)]) {
+                        laneFill[static_cast<std::size_t>(p)] = 1;
+                    }
+                    if (k + 1 < g.steps) {
+                        laneFill[static_cast<std::size_t>(
+                            blocks.laneNextBlock[static_cast<std::size_t>(p)])] = 1;
+                    }
+                }
             }
         }
         zeroBlocks.erase(
@@ -517,6 +544,116 @@ void FeModel::build() {
     for (std::size_t n = 0; n < nn; ++n) {
         const double d = inertiaBody[n].determinant();
         inertiaBodyInv[n] = d > 0 ? Matrix3d(inertiaBody[n].inverse()) : Matrix3d::Zero();
+    }
+}
+
+void FeModel::buildLaneAssembly(std::vector<char>& laneBeam) {
+    FeBlockStructure& bs = blocks;
+    laneBeamBatches.clear();
+    bs.laneDiagTerms.assign(static_cast<std::size_t>(bs.lanePositions), 0);
+    const std::size_t nn = X0.size();
+    // Per node: the beams and trusses at it.
+    std::vector<std::vector<int>> beamsAt(nn), trussesAt(nn);
+    for (std::size_t e = 0; e < beams.size(); ++e) {
+        for (const FeEnd& end : beams[e].end) {
+            beamsAt[static_cast<std::size_t>(end.node)].push_back(static_cast<int>(e));
+        }
+    }
+    for (std::size_t e = 0; e < trusses.size(); ++e) {
+        for (const FeEnd& end : trusses[e].end) {
+            trussesAt[static_cast<std::size_t>(end.node)].push_back(static_cast<int>(e));
+        }
+    }
+    std::vector<char> loaded(nn, 0);
+    for (const FeSpring& sp : springs) {
+        loaded[static_cast<std::size_t>(sp.at.node)] = 1;
+    }
+    for (const FeForce& f : forces) {
+        loaded[static_cast<std::size_t>(f.at.node)] = 1;
+    }
+    for (const FeMoment& m : moments) {
+        loaded[static_cast<std::size_t>(m.node)] = 1;
+    }
+    int step = 0;
+    for (FeBlockStructure::LaneGroup& g : bs.laneGroups) {
+        g.firstStep = step;
+        step += g.steps;
+        g.assembled = false;
+        if (nonSymmetricTangent) {
+            continue;
+        }
+        auto nodeAt = [&](int k, int l) {
+            return bs.order[static_cast<std::size_t>(g.first + k * g.lanes + l)];
+        };
+        // The one beam from pivot (k, l) to pivot (k + 1, l): no offsets, end 0 at (k, l), no
+        // other element between the two nodes. -1 if there is none such.
+        auto laneBeamOf = [&](int k, int l) {
+            const int n0 = nodeAt(k, l);
+            const int n1 = nodeAt(k + 1, l);
+            int found = -1;
+            for (const int e : beamsAt[static_cast<std::size_t>(n0)]) {
+                const FeBeam& b = beams[static_cast<std::size_t>(e)];
+                const bool joins = (b.end[0].node == n0 && b.end[1].node == n1) ||
+                                   (b.end[0].node == n1 && b.end[1].node == n0);
+                if (!joins) {
+                    continue;
+                }
+                if (found >= 0 || b.end[0].node != n0 || b.offset[0] || b.offset[1]) {
+                    return -1;
+                }
+                found = e;
+            }
+            for (const int t : trussesAt[static_cast<std::size_t>(n0)]) {
+                const FeTruss& tr = trusses[static_cast<std::size_t>(t)];
+                if (tr.end[0].node == n1 || tr.end[1].node == n1) {
+                    return -1;
+                }
+            }
+            return found;
+        };
+        bool ok = g.steps >= 2; // (every pivot's input is then first written by a beam)
+        for (int p = g.first; p < g.first + g.lanes * g.steps && ok; ++p) {
+            ok = bs.partialIndex[static_cast<std::size_t>(p)] < 0;
+        }
+        for (int k = 0; k + 1 < g.steps && ok; ++k) {
+            for (int l = 0; l < g.lanes && ok; ++l) {
+                ok = laneBeamOf(k, l) >= 0;
+            }
+        }
+        if (!ok) {
+            continue;
+        }
+        g.assembled = true;
+        for (int k = 0; k + 1 < g.steps; ++k) {
+            for (int h = 0; 4 * h < g.lanes; ++h) {
+                FeLaneBeamBatch lb;
+                lb.step = g.firstStep + k;
+                lb.half = h;
+                lb.firstOfRun = k == 0;
+                for (int l = 4 * h; l < std::min(g.lanes, 4 * h + 4); ++l) {
+                    const int e = laneBeamOf(k, l);
+                    laneBeam[static_cast<std::size_t>(e)] = 1;
+                    lb.batch.beam[static_cast<std::size_t>(lb.batch.count)] = e;
+                    lb.laneMask[static_cast<std::size_t>(lb.batch.count)] = 1.0;
+                    ++lb.batch.count;
+                }
+                laneBeamBatches.push_back(lb);
+            }
+        }
+    }
+    // The other terms of the assembled groups' pivot blocks.
+    for (const FeBlockStructure::LaneGroup& g : bs.laneGroups) {
+        if (!g.assembled) {
+            continue;
+        }
+        for (int p = g.first; p < g.first + g.lanes * g.steps; ++p) {
+            const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
+            bool terms = loaded[n] != 0 || !trussesAt[n].empty();
+            for (const int e : beamsAt[n]) {
+                terms = terms || !laneBeam[static_cast<std::size_t>(e)];
+            }
+            bs.laneDiagTerms[static_cast<std::size_t>(p)] = terms ? 1 : 0;
+        }
     }
 }
 
@@ -578,6 +715,19 @@ void FeModel::buildBlockStructure(bool withLaneGroups) {
         };
         std::vector<Run> runs;
         std::vector<char> seen(nn, 0);
+        std::vector<char> plain(nn, 1); // only beams without offsets at the node
+        for (const FeBeam& b : beams) {
+            for (int k = 0; k < 2; ++k) {
+                if (b.offset[static_cast<std::size_t>(k)]) {
+                    plain[static_cast<std::size_t>(b.end[static_cast<std::size_t>(k)].node)] = 0;
+                }
+            }
+        }
+        for (const FeTruss& t : trusses) {
+            plain[static_cast<std::size_t>(t.end[0].node)] = 0;
+            plain[static_cast<std::size_t>(t.end[1].node)] = 0;
+        }
+        auto plainBeamNode = [&plain](int v) { return plain[static_cast<std::size_t>(v)] != 0; };
         auto interior = [&](int v) {
             return inSystem[static_cast<std::size_t>(v)] &&
                    graph[static_cast<std::size_t>(v)].size() == 2;
@@ -613,12 +763,19 @@ void FeModel::buildBlockStructure(bool withLaneGroups) {
             if (ends[0] < 0 || ends[1] < 0) {
                 continue; // a cycle
             }
-            if (ends[0] == ends[1]) { // a loop through one node: its last node closes it
+            if (ends[0] == ends[1]) { // a loop through one node: an end node of the path opens it
                 if (path.size() < 2) {
                     continue;
                 }
-                ends[1] = path.back();
-                path.pop_back();
+                // Preferably the one with more than plain beams (the vertebra, with its
+                // ligaments and offset disc beams), so the rest is a chain of beam nodes.
+                if (!plainBeamNode(path.front())) {
+                    ends[0] = path.front();
+                    path.erase(path.begin());
+                } else {
+                    ends[1] = path.back();
+                    path.pop_back();
+                }
             }
             if (ends[1] < ends[0]) { // from the end at the lower node number
                 std::reverse(path.begin(), path.end());

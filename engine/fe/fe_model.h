@@ -93,8 +93,14 @@ struct FeBlockStructure {
     /// of lane l is position first + k lanes + l.
     struct LaneGroup {
         int first = 0;
-        int lanes = 0; ///< runs in the group (<= kLanes; the other vector lanes idle)
-        int steps = 0; ///< pivots per run
+        int lanes = 0;     ///< runs in the group (<= kLanes; the other vector lanes idle)
+        int steps = 0;     ///< pivots per run
+        int firstStep = 0; ///< index of its first step among all groups' steps
+        /// The beams joining consecutive pivots of its runs (FeModel::laneBeamBatches) and the
+        /// pivots' masses are assembled straight into the group's structure-of-arrays input
+        /// (BlockLdlt::laneInput), not into the node blocks: a symmetric tangent, no partially
+        /// fixed pivot, one beam without offsets from each pivot (its end 0) to the next.
+        bool assembled = false;
     };
     static constexpr int kLanes = 8;
     std::vector<LaneGroup> laneGroups;
@@ -106,6 +112,19 @@ struct FeBlockStructure {
     std::vector<char> laneAnchorEdge;
     /// Per lane position: the block of its next neighbour, of its anchor (-1 if fill only).
     std::vector<int> laneNextBlock, laneAnchorBlock;
+    /// Per lane position of an assembled group: 1 if its diagonal node block also has terms
+    /// (an element other than the group's beams, a spring, a load); else that block is unused.
+    std::vector<char> laneDiagTerms;
+};
+
+/// Four beams joining the pivots of step k of a lane group to those of step k + 1, lanes
+/// 4 half .. 4 half + 3 (FeBlockStructure::LaneGroup::assembled).
+struct FeLaneBeamBatch {
+    FeBeamBatch batch;
+    int step = 0; ///< global step index of the pivots at the beams' end 0
+    int half = 0;
+    bool firstOfRun = false;          ///< step 0: the beams store into the pivots' input, else add
+    std::array<double, 4> laneMask{}; ///< 1 for a beam of the batch, 0 for a padding lane
 };
 
 struct FeTruss {
@@ -178,7 +197,8 @@ public:
     /// by the compile-time mechanism check and by tests).
     FeBlockStructure blocks;
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
-    std::vector<FeBeamBatch> beamBatches; ///< all beams, four at a time
+    std::vector<FeBeamBatch> beamBatches; ///< the beams (but the lane beams), four at a time
+    std::vector<FeLaneBeamBatch> laneBeamBatches; ///< by group, step, half
     /// Blocks the assembler zeroes before the elements are added: those not first written by a
     /// beam (FeElementBlocks::first0..), e.g. the fill blocks and those first touched by a truss.
     std::vector<int> zeroBlocks;
@@ -200,6 +220,7 @@ private:
 
     void build();
     void buildBlockStructure(bool laneGroups = true);
+    void buildLaneAssembly(std::vector<char>& laneBeam);
     void checkConstrained() const;
 };
 

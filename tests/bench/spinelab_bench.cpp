@@ -315,7 +315,7 @@ int phases(const std::string& which, const FeModelSpec& spec) {
     std::string groups;
     for (const FeBlockStructure::LaneGroup& g : model->blocks.laneGroups) {
         groups += (groups.empty() ? "" : ", ") + std::to_string(g.lanes) + " runs of " +
-                  std::to_string(g.steps);
+                  std::to_string(g.steps) + (g.assembled ? " (assembled in lanes)" : "");
     }
     std::printf("%s: assembly %.1f us (forces only %.1f us), factorisation %.1f us, solve %.1f us "
                 "(CPU time); %d nodes in the system, %d blocks; lane groups: %s (%d pivots)\n",

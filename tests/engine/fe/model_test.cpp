@@ -107,6 +107,17 @@ TEST_P(BlockSolverLanes, SolvesLikeADenseLu) {
     auto model = FeModel::compile(m.spec);
     ASSERT_GT(model->blocks.lanePositions, 0) << "the disc chains should go side by side";
     EXPECT_EQ(model->nonSymmetricTangent, c.follower);
+    // Groups assembled in lanes (beams straight into the lane input) where the chains have inner
+    // beams and the tangent is symmetric; the group with the partially fixed node is not.
+    int assembled = 0;
+    for (const FeBlockStructure::LaneGroup& g : model->blocks.laneGroups) {
+        assembled += g.assembled ? 1 : 0;
+    }
+    const bool innerBeams = c.elementsPerDisc > 2 && !c.follower;
+    EXPECT_EQ(assembled > 0, innerBeams);
+    if (c.fixDiscNode) {
+        EXPECT_LT(assembled, static_cast<int>(model->blocks.laneGroups.size()));
+    }
 
     FeState st = FeState::initial(*model, 1.0);
     FeWorkspace ws(*model);

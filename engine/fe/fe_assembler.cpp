@@ -711,7 +711,24 @@ SPINE_FE_HOT void FeAssembler::addMassToTangent(const FeModel& model, const FeSt
                                                 double cM, FeWorkspace& ws) {
     const FeBlockStructure& bs = model.blocks;
     BlockLdlt& K = ws.blockSolver;
+    // The assembled lane groups' steps: eight pivots per vector (two 4-wide halves).
+    for (const FeModel::LaneMass& lm : model.laneMasses) {
+        double* b = K.laneInput() + lm.step * BlockLdlt::kLaneInputStep;
+        for (int h = 0; h < 8; h += 4) {
+            const V4 m = cM * load4(lm.mass.data() + h);
+            const V4 j = cM * load4(lm.inertia.data() + h);
+            for (const int e : {0, 7, 14}) {
+                store4(b + 8 * e + h, load4(b + 8 * e + h) + m);
+            }
+            for (const int e : {21, 28, 35}) {
+                store4(b + 8 * e + h, load4(b + 8 * e + h) + j);
+            }
+        }
+    }
     for (int p = 0; p < bs.positions; ++p) {
+        if (p < bs.lanePositions && model.massInLanes[static_cast<std::size_t>(p)]) {
+            continue;
+        }
         const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
         const int li = K.laneInputIndex(p);
         if (li >= 0) { // an assembled lane group's pivot: into its input (entry e at 8 e)

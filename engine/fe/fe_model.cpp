@@ -505,6 +505,29 @@ void FeModel::build() {
             anisotropicNodes.push_back(static_cast<int>(n));
         }
     }
+    // Masses by step (isotropic rotational inertias: the disc nodes).
+    laneMasses.clear();
+    massInLanes.assign(static_cast<std::size_t>(blocks.positions), 0);
+    for (const FeBlockStructure::LaneGroup& g : blocks.laneGroups) {
+        for (int k = 0; k < g.steps && g.assembled; ++k) {
+            LaneMass lm;
+            lm.step = g.firstStep + k;
+            bool isotropic = true;
+            for (int l = 0; l < g.lanes; ++l) {
+                const auto n = static_cast<std::size_t>(
+                    blocks.order[static_cast<std::size_t>(g.first + k * g.lanes + l)]);
+                lm.mass[static_cast<std::size_t>(l)] = mass[n];
+                lm.inertia[static_cast<std::size_t>(l)] = isotropicInertia[n];
+                isotropic = isotropic && isotropicInertia[n] >= 0;
+            }
+            if (isotropic) {
+                laneMasses.push_back(lm);
+                for (int l = 0; l < g.lanes; ++l) {
+                    massInLanes[static_cast<std::size_t>(g.first + k * g.lanes + l)] = 1;
+                }
+            }
+        }
+    }
     // The lane groups' fill blocks with their anchors are never read nor written by the
     // symmetric factorisation (it carries them in vectors): they stay zero, not zeroed per step;
     // so do the node blocks of an assembled group's pivots that only its beams and masses touch

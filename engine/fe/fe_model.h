@@ -199,6 +199,16 @@ public:
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
     std::vector<FeBeamBatch> beamBatches; ///< the beams (but the lane beams), four at a time
     std::vector<FeLaneBeamBatch> laneBeamBatches; ///< by group, step, half
+    /// Per step of the assembled lane groups: its pivots' masses and isotropic rotational
+    /// inertias by lane (0 for an idle lane), if every one is isotropic (else not listed: the
+    /// step's pivots get theirs one by one).
+    struct LaneMass {
+        int step = 0;
+        std::array<double, 8> mass{}, inertia{};
+    };
+    std::vector<LaneMass> laneMasses;
+    /// Per position: 1 if its mass is in laneMasses.
+    std::vector<char> massInLanes;
     /// Blocks the assembler zeroes before the elements are added: those not first written by a
     /// beam (FeElementBlocks::first0..), e.g. the fill blocks and those first touched by a truss.
     std::vector<int> zeroBlocks;

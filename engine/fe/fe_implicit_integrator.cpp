@@ -37,20 +37,20 @@ void FeImplicitIntegrator::initialize(FeState& state, FeWorkspace& ws) const {
     FeAssembler::assemble(m_model, state, ws, opt);
     // Damping force C v.
     FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2);
-    ws.dampPrev = m_model.spec().rayleighBeta * ws.work6n2;
-    FeAssembler::addMassTimes(m_model, state, state.v, m_model.spec().rayleighAlpha, ws.dampPrev);
-    ws.fintPrev = ws.fint;
-    ws.fextPrev = ws.fext;
-    // Consistent initial acceleration (lumped mass): M a = fext - fint - C v - gyro.
-    ws.work6n = ws.fext - ws.fint - ws.dampPrev;
+    ws.dampNew = m_model.spec().rayleighBeta * ws.work6n2;
+    FeAssembler::addMassTimes(m_model, state, state.v, m_model.spec().rayleighAlpha, ws.dampNew);
+    // The start-of-step term of the HHT residual, and the consistent initial acceleration
+    // (lumped mass): M a = fext - fint - C v - gyro.
+    ws.forcePrev = ws.fext - ws.fint - ws.dampNew;
+    const Eigen::VectorXd& f0 = ws.forcePrev;
     for (std::size_t n = 0; n < m_model.X0.size(); ++n) {
         const auto i = static_cast<Eigen::Index>(6 * n);
         const double m = m_model.mass[n];
-        state.a.segment<3>(i) = m > 0 ? Vector3d(ws.work6n.segment<3>(i) / m) : Vector3d::Zero();
+        state.a.segment<3>(i) = m > 0 ? Vector3d(f0.segment<3>(i) / m) : Vector3d::Zero();
         const Matrix3d Jw = state.R[n] * m_model.inertiaBody[n] * state.R[n].transpose();
         const Matrix3d Jinv = state.R[n] * m_model.inertiaBodyInv[n] * state.R[n].transpose();
         const Vector3d w = state.v.segment<3>(i + 3);
-        state.a.segment<3>(i + 3) = Jinv * (ws.work6n.segment<3>(i + 3) - w.cross(Jw * w));
+        state.a.segment<3>(i + 3) = Jinv * (f0.segment<3>(i + 3) - w.cross(Jw * w));
     }
     zeroFixed(m_model, state.a);
     zeroFixed(m_model, state.v);
@@ -89,20 +89,19 @@ SPINE_FE_HOT void newmarkKinematics(const FeModel& model, const NewmarkCoefficie
 }
 
 // The inertia M a + gyro (lumped: FeModel::massDiagonal per DOF, the full J and its gyroscopic
-// moment only at the anisotropic nodes, ws.gyro6n), the mass-proportional damping ra M v (added
-// to dampNew, which holds the stiffness part if StiffnessDamping; else dampNew is written, its
-// anisotropic part from ws.dampGyro6n), the HHT residual
-// r = (1+al) (fext - fint - damp) - al (fext_n - fint_n - damp_n) - inertia (fixed DOFs 0), and
-// the norms of the residual and of the reference forces: one vector pass over the DOFs.
+// moment only at the anisotropic nodes, ws.gyro6n), the damping forces damp = the stiffness part
+// (ws.dampNew, if StiffnessDamping) + the mass-proportional ra M v (its anisotropic part from
+// ws.dampGyro6n), f = fext - fint - damp (stored in ws.forceNew: the next step's forcePrev), the
+// HHT residual r = (1+al) f - al f_n - inertia (f_n = ws.forcePrev; fixed DOFs 0), and the norms
+// of the residual and of the reference forces: one vector pass over the DOFs.
 template <bool StiffnessDamping>
 SPINE_FE_INLINE ResidualNorms newmarkResidual(const FeModel& model, const NewmarkCoefficients& c,
                                               const FeState& state, FeWorkspace& ws) {
     const double* __restrict v = state.v.data();
     const double* __restrict a = state.a.data();
     double* __restrict gyro = ws.gyro6n.data();
-    double* __restrict damp = ws.dampNew.data();
     // The damping read: dampNew (stiffness part) or the anisotropic part alone.
-    double* __restrict dampGyro = ws.dampGyro6n.data();
+    double* __restrict damp = StiffnessDamping ? ws.dampNew.data() : ws.dampGyro6n.data();
     for (const int node : model.anisotropicNodes) {
         const auto n = static_cast<std::size_t>(node);
         const std::size_t i = 6 * n;
@@ -116,7 +115,7 @@ SPINE_FE_INLINE ResidualNorms newmarkResidual(const FeModel& model, const Newmar
             if constexpr (StiffnessDamping) {
                 damp[i + 3 + k] += c.ra * Jv(k);
             } else {
-                dampGyro[i + 3 + k] = c.ra * Jv(k);
+                damp[i + 3 + k] = c.ra * Jv(k);
             }
         }
     }
@@ -125,9 +124,8 @@ SPINE_FE_INLINE ResidualNorms newmarkResidual(const FeModel& model, const Newmar
     const double* md = model.massDiagonal.data();
     const double* fext = ws.fext.data();
     const double* fint = ws.fint.data();
-    const double* fextP = ws.fextPrev.data();
-    const double* fintP = ws.fintPrev.data();
-    const double* dampP = ws.dampPrev.data();
+    const double* fP = ws.forcePrev.data();
+    double* f = ws.forceNew.data();
     double* r = ws.residual6n.data();
     const double al1 = 1 + c.al;
     const double al = c.al;
@@ -141,12 +139,9 @@ SPINE_FE_INLINE ResidualNorms newmarkResidual(const FeModel& model, const Newmar
         const simd::D4 fe = load4(fext + q);
         const simd::D4 fi = load4(fint + q);
         const simd::D4 in = m * load4(a + q) + load4(gyro + q);
-        const simd::D4 d =
-            load4(StiffnessDamping ? damp + q : dampGyro + q) + (ra * m) * load4(v + q);
-        simd::store4(damp + q, d);
-        const simd::D4 rq =
-            load4(mask + q) * (al1 * (fe - fi - d) - in -
-                               al * (load4(fextP + q) - load4(fintP + q) - load4(dampP + q)));
+        const simd::D4 fq = fe - fi - (load4(damp + q) + (ra * m) * load4(v + q));
+        simd::store4(f + q, fq);
+        const simd::D4 rq = load4(mask + q) * (al1 * fq - in - al * load4(fP + q));
         simd::store4(r + q, rq);
         r2 += rq * rq;
         fe2 += fe * fe;
@@ -160,9 +155,8 @@ SPINE_FE_INLINE ResidualNorms newmarkResidual(const FeModel& model, const Newmar
     out.inertia2 = (in2[0] + in2[1]) + (in2[2] + in2[3]);
     for (; q < nq; ++q) {
         const double in = md[q] * a[q] + gyro[q];
-        damp[q] = (StiffnessDamping ? damp[q] : dampGyro[q]) + (ra * md[q]) * v[q];
-        const double rq = mask[q] * (al1 * (fext[q] - fint[q] - damp[q]) - in -
-                                     al * (fextP[q] - fintP[q] - dampP[q]));
+        f[q] = fext[q] - fint[q] - (damp[q] + (ra * md[q]) * v[q]);
+        const double rq = mask[q] * (al1 * f[q] - in - al * fP[q]);
         r[q] = rq;
         out.r2 += rq * rq;
         out.fext2 += fext[q] * fext[q];
@@ -299,7 +293,6 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     const double cK = (1 + c.al) * (1 + c.rb * c.g / (c.b * c.dt));
     const double cM = 1 / (c.b * c.dt * c.dt) + (1 + c.al) * c.ra * c.g / (c.b * c.dt);
     const FeBlockStructure& bs = m_model.blocks;
-    const auto n6 = static_cast<std::size_t>(m_model.dofCount());
 
     // Start of the step: the configuration is copied, v and a are swapped (O(1): the step's
     // kinematics overwrite every entry of state.v and state.a before anything reads them; a
@@ -382,11 +375,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     // The blocks hold the tangent at the final configuration (not factorised): the next step
     // starts there.
     FeAssembler::recordImplicitEvaluation(state, ws, cK, cM);
-    // Start-of-step quantities for the next step.
-    simd::copy(ws.fintPrev.data(), ws.fint.data(), n6);
-    simd::copy(ws.fextPrev.data(), ws.fext.data(), n6);
-    // dampNew is rewritten (zeroed or the stiffness part) before every read: swapped, O(1).
-    ws.dampPrev.swap(ws.dampNew);
+    // The next step's start-of-step term: that of the last residual pass (swapped, O(1); every
+    // residual pass rewrites every entry of forceNew, and a rolled-back step keeps forcePrev).
+    ws.forcePrev.swap(ws.forceNew);
     return rep;
 }
 

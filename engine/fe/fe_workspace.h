@@ -38,10 +38,14 @@ struct FeWorkspace {
     Eigen::VectorXd step6n;       ///< 6N increment over a time step (fixed DOFs 0)
     Eigen::VectorXd work6n;       ///< 6N scratch
     Eigen::VectorXd work6n2;      ///< 6N scratch
-    Eigen::VectorXd fintPrev;     ///< 6N, internal forces at the start of the step (dynamics)
-    Eigen::VectorXd fextPrev;     ///< 6N
-    Eigen::VectorXd dampPrev;     ///< 6N, damping forces at the start of the step
-    Eigen::VectorXd dampNew;      ///< 6N, damping forces at the end of the step
+    Eigen::VectorXd fintPrev;     ///< 6N, internal forces at the start of the step (explicit)
+    /// 6N: fext - fint - damping forces at the start of the step (the implicit HHT term).
+    Eigen::VectorXd forcePrev;
+    /// 6N: the same at the implicit step's last evaluation (swapped with forcePrev on success).
+    Eigen::VectorXd forceNew;
+    /// 6N: the stiffness-proportional damping forces at the current iterate (implicit, with
+    /// stiffness damping), scratch.
+    Eigen::VectorXd dampNew;
     /// 6N: J alpha + w x J w at the rotations of the anisotropic nodes (FeModel::
     /// anisotropicNodes), 0 elsewhere (the implicit residual).
     Eigen::VectorXd gyro6n;

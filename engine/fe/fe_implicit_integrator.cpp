@@ -6,6 +6,7 @@
 #include "engine/fe/so3.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -28,6 +29,11 @@ FeImplicitIntegrator::FeImplicitIntegrator(const FeModel& model, const FeImplici
     m_gamma = 0.5 - m_options.alpha;
     for (const Eigen::Vector3d& x : model.X0) {
         m_size = std::max(m_size, (x - model.X0.front()).norm());
+    }
+    m_nodeFixity.reserve(model.fixed.size());
+    for (const auto& fx : model.fixed) {
+        const auto nFixed = std::count(fx.begin(), fx.end(), true);
+        m_nodeFixity.push_back(nFixed == 0 ? 0 : (nFixed == 6 ? 2 : 1));
     }
 }
 
@@ -66,11 +72,11 @@ struct ResidualNorms {
     double r2 = 0, fext2 = 0, fint2 = 0, inertia2 = 0;
 };
 
-// Newmark kinematics from the step increment (fixed DOFs: 0).
-SPINE_FE_HOT void newmarkKinematics(const FeModel& model, const NewmarkCoefficients& c,
-                                    const FeState& s0, FeState& state, const Eigen::VectorXd& D) {
+// The predictor: step increment D = 0 and its Newmark kinematics (fixed DOFs: 0), one pass.
+SPINE_FE_HOT void newmarkPredictor(const FeModel& model, const NewmarkCoefficients& c,
+                                   const FeState& s0, FeState& state, Eigen::VectorXd& D) {
     const double* __restrict mask = model.freeMask.data();
-    const double* __restrict d = D.data();
+    double* __restrict d = D.data();
     const double* __restrict v0 = s0.v.data();
     const double* __restrict a0 = s0.a.data();
     double* __restrict v = state.v.data();
@@ -81,8 +87,20 @@ SPINE_FE_HOT void newmarkKinematics(const FeModel& model, const NewmarkCoefficie
     const double c2 = c.c2;
     const double g1 = dt * (1 - c.g);
     const double g = dt * c.g;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double a1 = (d[i] - dt * v0[i] - c2 * a0[i]) * ib;
+    // 0.0 - x is not folded to -x (signed zeros): the operations of the kinematics of D = 0.
+    const simd::D4 zero = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        simd::store4(d + i, zero);
+        const simd::D4 a0i = simd::load4(a0 + i);
+        const simd::D4 a1 = (zero - dt * simd::load4(v0 + i) - c2 * a0i) * ib;
+        const simd::D4 mi = simd::load4(mask + i);
+        simd::store4(a + i, mi * a1);
+        simd::store4(v + i, mi * (simd::load4(v0 + i) + (g1 * a0i + g * a1)));
+    }
+    for (; i < n; ++i) {
+        d[i] = 0.0;
+        const double a1 = (0.0 - dt * v0[i] - c2 * a0[i]) * ib;
         a[i] = mask[i] * a1;
         v[i] = mask[i] * (v0[i] + (g1 * a0[i] + g * a1));
     }
@@ -207,73 +225,114 @@ SPINE_FE_INLINE void rotate(const double* __restrict theta, const double* __rest
     R[8] = r2[2];
 }
 
-// Configuration = start of the step + the step increment D (fixed components untouched).
-SPINE_FE_HOT void newmarkConfiguration(const FeModel& model, const FeState& s0, FeState& state,
-                                       const Eigen::VectorXd& D) {
-    const FeBlockStructure& bs = model.blocks;
-    for (int p = 0; p < bs.positions; ++p) {
-        const auto n = static_cast<std::size_t>(bs.order[static_cast<std::size_t>(p)]);
-        const auto i = static_cast<Eigen::Index>(6 * n);
-        if (bs.partialIndex[static_cast<std::size_t>(p)] < 0) {
-            state.u[n] = s0.u[n] + D.segment<3>(i);
-            state.x[n] = model.X0[n] + state.u[n];
-            rotate(D.data() + i + 3, s0.R[n].data(), state.R[n].data());
-            continue;
+// The Newmark kinematics of the step increment d (fixed DOFs 0) from the start of the step, at
+// 4 or 2 DOFs (the loads and stores go through simd::load4 / load2: unaligned; a template on the
+// vector type would drop its aligned(8) attribute).
+struct Kinematics {
+    const double* __restrict mask;
+    const double* __restrict v0;
+    const double* __restrict a0;
+    double* __restrict v;
+    double* __restrict a;
+    double ib, dt, c2, g1, g;
+};
+
+#define SPINE_FE_KINEMATICS_AT(V, load, store)                                                     \
+    SPINE_FE_INLINE void accumulateAt(const Kinematics& k, std::size_t i,                          \
+                                      const double* __restrict pd, double* __restrict d, V& m) {   \
+        const V q = simd::load(pd + i);                                                            \
+        const V di = simd::load(d + i) + q;                                                        \
+        simd::store(d + i, di);                                                                    \
+        const V aq = q < 0 ? -q : q;                                                               \
+        m = m > aq ? m : aq;                                                                       \
+        const V a0i = simd::load(k.a0 + i);                                                        \
+        const V v0i = simd::load(k.v0 + i);                                                        \
+        const V a1 = (di - k.dt * v0i - k.c2 * a0i) * k.ib;                                        \
+        const V mi = simd::load(k.mask + i);                                                       \
+        simd::store(k.a + i, mi * a1);                                                             \
+        simd::store(k.v + i, mi * (v0i + (k.g1 * a0i + k.g * a1)));                                \
+    }
+// step += delta at DOFs [i, i + 4) or [i, i + 2) and their kinematics; m = max(m, |delta|).
+SPINE_FE_KINEMATICS_AT(simd::V4, load4, store4)
+SPINE_FE_KINEMATICS_AT(simd::V2, load2, store2)
+#undef SPINE_FE_KINEMATICS_AT
+
+// The configuration (flat arrays) and its update at node n from the accumulated step
+// increment d: start of the step + d, fixed components untouched. fixity: per node 0 (all DOFs
+// free), 1 (some fixed) or 2 (all fixed: the configuration is left as imposed).
+struct Configuration {
+    const std::array<bool, 6>* fixed;
+    const unsigned char* fixity;
+    const double* __restrict X0;
+    const double* __restrict u0;
+    const double* __restrict R0;
+    double* __restrict u;
+    double* __restrict x;
+    double* __restrict R;
+};
+
+SPINE_FE_INLINE void configure(const Configuration& cf, const double* __restrict d, std::size_t n) {
+    const std::size_t i = 6 * n;
+    const std::size_t k3 = 3 * n;
+    if (cf.fixity[n] == 0) {
+        for (std::size_t j = 0; j < 3; ++j) {
+            cf.u[k3 + j] = cf.u0[k3 + j] + d[i + j];
+            cf.x[k3 + j] = cf.X0[k3 + j] + cf.u[k3 + j];
         }
-        const auto& fx = model.fixed[n];
-        for (int k = 0; k < 3; ++k) {
-            if (!fx[static_cast<std::size_t>(k)]) {
-                state.u[n](k) = s0.u[n](k) + D(i + k);
-                state.x[n](k) = model.X0[n](k) + state.u[n](k);
-            }
+        rotate(d + i + 3, cf.R0 + 9 * n, cf.R + 9 * n);
+        return;
+    }
+    if (cf.fixity[n] == 2) {
+        return;
+    }
+    const std::array<bool, 6>& fx = cf.fixed[n];
+    for (std::size_t j = 0; j < 3; ++j) {
+        if (!fx[j]) {
+            cf.u[k3 + j] = cf.u0[k3 + j] + d[i + j];
+            cf.x[k3 + j] = cf.X0[k3 + j] + cf.u[k3 + j];
         }
-        if (!(fx[3] && fx[4] && fx[5])) {
-            rotate(D.data() + i + 3, s0.R[n].data(), state.R[n].data());
-        }
+    }
+    if (!(fx[3] && fx[4] && fx[5])) {
+        rotate(d + i + 3, cf.R0 + 9 * n, cf.R + 9 * n);
     }
 }
 
-// step += delta and newmarkKinematics of the new step increment in one pass (the same
-// operations per entry); returns max |delta|.
-SPINE_FE_HOT double accumulateKinematics(const FeModel& model, const NewmarkCoefficients& c,
-                                         const FeState& s0, FeState& state, Eigen::VectorXd& step,
-                                         const Eigen::VectorXd& delta) {
-    const double* __restrict mask = model.freeMask.data();
-    const double* __restrict p = delta.data();
+// step += delta, the Newmark kinematics of the new step increment and the configuration
+// = start of the step + step (fixed components untouched) in one pass over the nodes, two at a
+// time (12 DOFs: three 4-wide vectors); returns max |delta|. fixity: see Configuration.
+SPINE_FE_HOT double updateIncrement(const FeModel& model, const unsigned char* fixity,
+                                    const NewmarkCoefficients& c, const FeState& s0, FeState& state,
+                                    Eigen::VectorXd& step, const Eigen::VectorXd& delta) {
+    using simd::V2;
+    using simd::V4;
+    Kinematics k{model.freeMask.data(), s0.v.data(), s0.a.data(), state.v.data(),   state.a.data(),
+                 1.0 / c.bdt2,          c.dt,        c.c2,        c.dt * (1 - c.g), c.dt * c.g};
+    const double* __restrict pd = delta.data();
     double* __restrict d = step.data();
-    const double* __restrict v0 = s0.v.data();
-    const double* __restrict a0 = s0.a.data();
-    double* __restrict v = state.v.data();
-    double* __restrict a = state.a.data();
-    const auto n = static_cast<std::size_t>(delta.size());
-    const double ib = 1.0 / c.bdt2;
-    const double dt = c.dt;
-    const double c2 = c.c2;
-    const double g1 = dt * (1 - c.g);
-    const double g = dt * c.g;
-    simd::D4 m = {0, 0, 0, 0};
-    std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
-        const simd::D4 x = simd::load4(p + i);
-        const simd::D4 di = simd::load4(d + i) + x;
-        simd::store4(d + i, di);
-        const simd::D4 ax = x < 0 ? -x : x;
-        m = m > ax ? m : ax;
-        const simd::D4 a0i = simd::load4(a0 + i);
-        const simd::D4 a1 = (di - dt * simd::load4(v0 + i) - c2 * a0i) * ib;
-        const simd::D4 mi = simd::load4(mask + i);
-        simd::store4(a + i, mi * a1);
-        simd::store4(v + i, mi * (simd::load4(v0 + i) + (g1 * a0i + g * a1)));
+    // The configuration as flat arrays (no reloads of the vectors' data pointers after stores).
+    const Configuration cf{model.fixed.data(),      fixity,
+                           model.X0.front().data(), s0.u.front().data(),
+                           s0.R.front().data(),     state.u.front().data(),
+                           state.x.front().data(),  state.R.front().data()};
+    const std::size_t nn = state.x.size();
+    V4 m4 = {0, 0, 0, 0};
+    std::size_t n = 0;
+    for (; n + 2 <= nn; n += 2) {
+        const std::size_t i = 6 * n;
+        accumulateAt(k, i, pd, d, m4);
+        accumulateAt(k, i + 4, pd, d, m4);
+        accumulateAt(k, i + 8, pd, d, m4);
+        configure(cf, d, n);
+        configure(cf, d, n + 1);
     }
-    double out = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-    for (; i < n; ++i) {
-        d[i] += p[i];
-        out = std::max(out, std::abs(p[i]));
-        const double a1 = (d[i] - dt * v0[i] - c2 * a0[i]) * ib;
-        a[i] = mask[i] * a1;
-        v[i] = mask[i] * (v0[i] + (g1 * a0[i] + g * a1));
+    V2 m2 = {0, 0};
+    if (n < nn) {
+        accumulateAt(k, 6 * n, pd, d, m4);
+        accumulateAt(k, 6 * n + 4, pd, d, m2);
+        configure(cf, d, n);
     }
-    return out;
+    return std::max(std::max(std::max(m4[0], m4[1]), std::max(m4[2], m4[3])),
+                    std::max(m2[0], m2[1]));
 }
 
 } // namespace
@@ -301,7 +360,6 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     ws.backup.v.swap(state.v);
     ws.backup.a.swap(state.a);
     const FeState& s0 = ws.backup;
-    simd::zero(ws.step6n.data(), static_cast<std::size_t>(ws.step6n.size()));
     state.time = s0.time + c.dt;
     FeConfiguration::imposeConstraints(m_model, state);
 
@@ -312,11 +370,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     // Newton iteration.
     double r0 = -1;
     double lastStep = INFINITY;
-    bool kinematicsDone = false; // by accumulateKinematics
+    // The predictor's increment and kinematics (the configuration is that of the step start).
+    newmarkPredictor(m_model, c, s0, state, ws.step6n);
     for (int it = 0; it <= m_options.maxIterations; ++it) {
-        if (!kinematicsDone) {
-            newmarkKinematics(m_model, c, s0, state, ws.step6n);
-        }
         const bool finite = FeAssembler::assembleImplicit(m_model, state, ws, cK, cM);
         if (c.rb != 0) {
             FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2);
@@ -363,10 +419,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
             rep.message = "singular effective tangent in the implicit step";
             break;
         }
-        lastStep = accumulateKinematics(m_model, c, s0, state, ws.step6n, ws.delta6n);
-        kinematicsDone = true;
+        lastStep =
+            updateIncrement(m_model, m_nodeFixity.data(), c, s0, state, ws.step6n, ws.delta6n);
         ++rep.iterations;
-        newmarkConfiguration(m_model, s0, state, ws.step6n);
     }
     if (!rep.ok()) {
         state.assign(ws.backup);

@@ -10,6 +10,8 @@
 #include "engine/fe/fe_state.h"
 #include "engine/fe/fe_workspace.h"
 
+#include <vector>
+
 namespace spine::engine {
 
 struct FeImplicitOptions {
@@ -37,6 +39,8 @@ private:
     double m_beta = 0.25;
     double m_gamma = 0.5;
     double m_size = 1e-3; ///< model extent (m), for the round-off convergence test
+    /// Per node: 0 all DOFs free, 1 some fixed, 2 all fixed (the configuration update).
+    std::vector<unsigned char> m_nodeFixity;
 };
 
 } // namespace spine::engine

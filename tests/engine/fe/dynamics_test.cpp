@@ -103,6 +103,51 @@ TEST(ImplicitNewmark, TrapezoidalConservesEnergyAndHhtDissipates) {
     }
 }
 
+// The implicit step reuses the last evaluation of the previous step when it starts at that
+// configuration. A state changed between steps (a node moved; the load scale, which moves the
+// prescribed base) must step as with a workspace without that record, bitwise; so must the
+// unchanged state (the reuse is exact).
+TEST(ImplicitNewmark, StepAfterAChangedStateMatchesTheStepWithoutReuse) {
+    const CantileverParams p = reference(10);
+    FeModelSpec spec = withTipLoad(p, 0.5);
+    spec.constraints[0].fixed.fill(true);
+    spec.constraints[0].value[1] = 0.01; // base at y = 1 cm times the load scale
+    auto model = FeModel::compile(spec);
+    FeImplicitOptions o;
+    o.dt = 2e-3;
+    o.tolerance = 1e-10;
+    o.maxIterations = 20;
+    const FeImplicitIntegrator im(*model, o);
+    for (int change = 0; change < 3; ++change) {
+        FeWorkspace ws(*model);
+        FeState s = FeState::initial(*model, 0.5);
+        im.initialize(s, ws);
+        for (int i = 0; i < 5; ++i) {
+            ASSERT_TRUE(im.step(s, ws).ok());
+        }
+        if (change == 1) {
+            s.u[4].y() += 1e-4;
+            s.x[4] = model->X0[4] + s.u[4];
+        } else if (change == 2) {
+            s.loadScale = 0.6;
+        }
+        FeWorkspace noRecord = ws;
+        noRecord.lastEvaluation.valid = false;
+        FeState s2 = s;
+        for (int i = 0; i < 3; ++i) {
+            ASSERT_TRUE(im.step(s, ws).ok());
+            ASSERT_TRUE(im.step(s2, noRecord).ok());
+        }
+        for (std::size_t n = 0; n < s.x.size(); ++n) {
+            EXPECT_EQ(s.u[n], s2.u[n]) << "change " << change << " node " << n;
+            EXPECT_EQ(s.x[n], s2.x[n]) << "change " << change << " node " << n;
+            EXPECT_EQ(s.R[n], s2.R[n]) << "change " << change << " node " << n;
+        }
+        EXPECT_EQ(s.v, s2.v) << "change " << change;
+        EXPECT_EQ(s.a, s2.a) << "change " << change;
+    }
+}
+
 // First bending frequency of a uniform cantilever: omega1 = 1.8751^2 sqrt(EI / (m L^3)).
 TEST(ExplicitNewmark, FirstBendingPeriodMatchesEulerBernoulli) {
     const CantileverParams p = reference(30);

@@ -662,19 +662,24 @@ bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspa
     return finiteForces(ws);
 }
 
-bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
-                                   double cK, double cM) {
-    FeWorkspace::Evaluation& ev = ws.lastEvaluation;
+bool FeAssembler::sameAsLastEvaluation(const FeState& state, const FeWorkspace& ws) {
+    const FeWorkspace::Evaluation& ev = ws.lastEvaluation;
     const std::size_t nn = state.x.size();
-    const bool reuse = ev.valid && ev.cK == cK && ev.cM == cM &&
-                       sameDoubles(state.u.front().data(), ev.u.front().data(), 3 * nn) &&
-                       sameDoubles(state.x.front().data(), ev.x.front().data(), 3 * nn) &&
-                       sameDoubles(state.R.front().data(), ev.R.front().data(), 9 * nn);
+    return ev.valid && sameDoubles(state.u.front().data(), ev.u.front().data(), 3 * nn) &&
+           sameDoubles(state.x.front().data(), ev.x.front().data(), 3 * nn) &&
+           sameDoubles(state.R.front().data(), ev.R.front().data(), 9 * nn);
+}
+
+bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
+                                   double cK, double cM, bool sameConfiguration) {
+    FeWorkspace::Evaluation& ev = ws.lastEvaluation;
+    const bool reuse = sameConfiguration && ev.cK == cK && ev.cM == cM;
     ev.valid = false;
     if (reuse) {
-        // The blocks hold the last evaluation's tangent (elements, mass, old load terms).
-        addLoadTangent(model, ev.x, ev.R, ev.loadScale, ev.springTarget, ev.springStiffness, -cK,
-                       ws.blockSolver);
+        // The blocks hold the last evaluation's tangent (elements, mass, old load terms; its
+        // configuration is state's).
+        addLoadTangent(model, state.x, state.R, ev.loadScale, ev.springTarget, ev.springStiffness,
+                       -cK, ws.blockSolver);
         ws.energies.strain = ev.strain;
         ws.internalForceScale = ev.forceScale;
     } else {

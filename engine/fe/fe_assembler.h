@@ -26,13 +26,17 @@ struct FeAssembler {
                          const Options& options);
 
     /// The implicit integrator's evaluation: as assemble() with the tangent cK K + cM M, except
-    /// that the element forces and tangent of the last recorded evaluation are reused when the
-    /// configuration and cK, cM are unchanged (a time step starts where the previous one ended);
-    /// the spring and load terms are always redone. Invalidates the record (the factorisation
-    /// that follows works in place). Returns true: non-finite forces show in the residual the
-    /// caller forms from every entry of fint and fext (FeImplicitIntegrator checks its norm).
+    /// that the element forces and tangent of the last recorded evaluation are reused if
+    /// `sameConfiguration` (the caller has checked that state's u, x and R are bitwise those of
+    /// the record, sameAsLastEvaluation: a time step starts where the previous one ended) and
+    /// cK, cM are those of the record; the spring and load terms are always redone. Invalidates
+    /// the record (the factorisation that follows works in place). Returns true: non-finite
+    /// forces show in the residual the caller forms from every entry of fint and fext
+    /// (FeImplicitIntegrator checks its norm).
     static bool assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
-                                 double cK, double cM);
+                                 double cK, double cM, bool sameConfiguration);
+    /// True if the last evaluation is recorded and state's u, x and R are bitwise its own.
+    static bool sameAsLastEvaluation(const FeState& state, const FeWorkspace& ws);
     /// Records the evaluation just made by assembleImplicit (its blocks are not factorised) for
     /// the next step.
     static void recordImplicitEvaluation(const FeState& state, FeWorkspace& ws, double cK,

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace spine::engine {
@@ -18,6 +19,12 @@ using Eigen::Vector3d;
 
 void zeroFixed(const FeModel& model, Eigen::VectorXd& v) {
     FeConfiguration::maskFixed(model, v);
+}
+
+// Bitwise equality of two fixed-size Eigen objects (as FeAssembler::sameAsLastEvaluation).
+template <class M>
+bool sameBits(const M& a, const M& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(M)) == 0;
 }
 
 } // namespace
@@ -355,13 +362,32 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
 
     // Start of the step: the configuration is copied, v and a are swapped (O(1): the step's
     // kinematics overwrite every entry of state.v and state.a before anything reads them; a
-    // rollback restores them from the backup).
-    ws.backup.assignConfiguration(state);
+    // rollback restores them from the backup). If the step starts at the configuration of the
+    // last recorded evaluation (the end of the previous step), the record's copy of it becomes
+    // the backup's (swapped, O(1)); the record then no longer holds it (invalidated).
+    FeWorkspace::Evaluation& ev = ws.lastEvaluation;
+    bool sameStart = FeAssembler::sameAsLastEvaluation(state, ws);
+    if (sameStart) {
+        ws.backup.u.swap(ev.u);
+        ws.backup.x.swap(ev.x);
+        ws.backup.R.swap(ev.R);
+        ws.backup.assignInputs(state);
+        ev.valid = false;
+    } else {
+        ws.backup.assignConfiguration(state);
+    }
     ws.backup.v.swap(state.v);
     ws.backup.a.swap(state.a);
     const FeState& s0 = ws.backup;
     state.time = s0.time + c.dt;
     FeConfiguration::imposeConstraints(m_model, state);
+    // The constraints change only the constrained nodes: still the evaluation's configuration
+    // (= the backup's) if those are unchanged.
+    for (const int node : m_model.constrainedNodes) {
+        const auto n = static_cast<std::size_t>(node);
+        sameStart = sameStart && sameBits(state.u[n], s0.u[n]) && sameBits(state.x[n], s0.x[n]) &&
+                    sameBits(state.R[n], s0.R[n]);
+    }
 
     // The effective tangent cK K + cM M is assembled directly (the stiffness-proportional damping
     // force b K v is then (b / cK) (cK K + cM M) v - b (cM / cK) M v). Every evaluation assembles
@@ -373,7 +399,9 @@ FeSolveReport FeImplicitIntegrator::step(FeState& state, FeWorkspace& ws) const 
     // The predictor's increment and kinematics (the configuration is that of the step start).
     newmarkPredictor(m_model, c, s0, state, ws.step6n);
     for (int it = 0; it <= m_options.maxIterations; ++it) {
-        const bool finite = FeAssembler::assembleImplicit(m_model, state, ws, cK, cM);
+        // Only the first evaluation can be at the recorded configuration.
+        const bool finite =
+            FeAssembler::assembleImplicit(m_model, state, ws, cK, cM, it == 0 && sameStart);
         if (c.rb != 0) {
             FeAssembler::tangentTimes(m_model, ws, state.v, ws.work6n2);
             ws.dampNew = (c.rb / cK) * ws.work6n2;

@@ -34,6 +34,10 @@ void FeState::assignConfiguration(const FeState& other) {
         simd::copy(u.front().data(), other.u.front().data(), 3 * n);
         simd::copy(R.front().data(), other.R.front().data(), 9 * n);
     }
+    assignInputs(other);
+}
+
+void FeState::assignInputs(const FeState& other) {
     time = other.time;
     loadScale = other.loadScale;
     std::copy(other.springTarget.begin(), other.springTarget.end(), springTarget.begin());

@@ -31,6 +31,8 @@ struct FeState {
     void assign(const FeState& other);
     /// The same without v and a (configuration, time, load scale, spring inputs).
     void assignConfiguration(const FeState& other);
+    /// Time, load scale and spring inputs only.
+    void assignInputs(const FeState& other);
 };
 
 } // namespace spine::engine

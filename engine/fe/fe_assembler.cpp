@@ -676,12 +676,22 @@ bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, F
     const bool reuse = sameConfiguration && ev.cK == cK && ev.cM == cM;
     ev.valid = false;
     if (reuse) {
+        ws.energies.strain = ev.strain;
+        ws.internalForceScale = ev.forceScale;
+        // The load terms depend on the configuration (the record's), the load scale and the
+        // spring inputs: if those are the record's too, fint, fext, their energies and the blocks
+        // (elements, mass, load terms) are the record's, as left in the workspace.
+        const std::size_t ns = state.springStiffness.size();
+        if (sameDoubles(&state.loadScale, &ev.loadScale, 1) &&
+            (ns == 0 || (sameDoubles(state.springStiffness.data(), ev.springStiffness.data(), ns) &&
+                         sameDoubles(state.springTarget.front().data(),
+                                     ev.springTarget.front().data(), 3 * ns)))) {
+            return true;
+        }
         // The blocks hold the last evaluation's tangent (elements, mass, old load terms; its
         // configuration is state's).
         addLoadTangent(model, state.x, state.R, ev.loadScale, ev.springTarget, ev.springStiffness,
                        -cK, ws.blockSolver);
-        ws.energies.strain = ev.strain;
-        ws.internalForceScale = ev.forceScale;
     } else {
         assembleElements(model, state, ws, true, cK);
         addMassToTangent(model, state, cM, ws);

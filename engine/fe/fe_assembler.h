@@ -29,9 +29,11 @@ struct FeAssembler {
     /// that the element forces and tangent of the last recorded evaluation are reused if
     /// `sameConfiguration` (the caller has checked that state's u, x and R are bitwise those of
     /// the record, sameAsLastEvaluation: a time step starts where the previous one ended) and
-    /// cK, cM are those of the record; the spring and load terms are always redone. Invalidates
-    /// the record (the factorisation that follows works in place). Returns true: non-finite
-    /// forces show in the residual the caller forms from every entry of fint and fext
+    /// cK, cM are those of the record; the spring and load terms are redone unless the load
+    /// scale and the spring inputs are also the record's (then fint, fext and the load energies
+    /// are kept: those of the record, left in the workspace since recordImplicitEvaluation).
+    /// Invalidates the record (the factorisation that follows works in place). Returns true:
+    /// non-finite forces show in the residual the caller forms from every entry of fint and fext
     /// (FeImplicitIntegrator checks its norm).
     static bool assembleImplicit(const FeModel& model, const FeState& state, FeWorkspace& ws,
                                  double cK, double cM, bool sameConfiguration);

@@ -148,6 +148,58 @@ TEST(ImplicitNewmark, StepAfterAChangedStateMatchesTheStepWithoutReuse) {
     }
 }
 
+// The same for the load inputs at an unchanged configuration: the load scale, a haptic spring
+// switched on, its target moved. The record's forces are kept only if these are unchanged; the
+// spring's tangent is then removed and added again (round-off), otherwise the steps are bitwise
+// those without the record.
+TEST(ImplicitNewmark, StepAfterChangedLoadInputsMatchesTheStepWithoutReuse) {
+    const CantileverParams p = reference(10);
+    FeModelSpec spec = withTipLoad(p, 0.5);
+    FeSpringSpec spring;
+    spring.at.node = p.elements;
+    spring.at.point = Eigen::Vector3d(p.length, 0.01, 0); // offset from the tip node
+    spring.target = Eigen::Vector3d(p.length, 0.02, 0);
+    spec.springs.push_back(spring); // stiffness 0: off
+    auto model = FeModel::compile(spec);
+    FeImplicitOptions o;
+    o.dt = 2e-3;
+    o.maxIterations = 1; // fixed-iteration real time: the first residual is the step's
+    o.acceptUnconverged = true;
+    const FeImplicitIntegrator im(*model, o);
+    for (int change = 0; change < 4; ++change) {
+        FeWorkspace ws(*model);
+        FeState s = FeState::initial(*model, 0.5);
+        if (change == 3) {
+            s.springStiffness[0] = 50;
+        }
+        im.initialize(s, ws);
+        for (int i = 0; i < 5; ++i) {
+            ASSERT_TRUE(im.step(s, ws).ok());
+        }
+        if (change == 1) {
+            s.loadScale = 0.6;
+        } else if (change == 2) {
+            s.springStiffness[0] = 50;
+        } else if (change == 3) {
+            s.springTarget[0].y() += 0.01;
+        }
+        FeWorkspace noRecord = ws;
+        noRecord.lastEvaluation.valid = false;
+        FeState s2 = s;
+        for (int i = 0; i < 3; ++i) {
+            ASSERT_TRUE(im.step(s, ws).ok());
+            ASSERT_TRUE(im.step(s2, noRecord).ok());
+        }
+        const double tol = change == 3 ? 1e-12 : 0.0;
+        for (std::size_t n = 0; n < s.x.size(); ++n) {
+            EXPECT_LE((s.u[n] - s2.u[n]).norm(), tol * p.length) << "change " << change;
+            EXPECT_LE((s.R[n] - s2.R[n]).norm(), tol) << "change " << change;
+        }
+        EXPECT_LE((s.v - s2.v).norm(), tol * s.v.norm()) << "change " << change;
+        EXPECT_GT((s.v - s2.v).norm() + s.v.norm(), 0.0);
+    }
+}
+
 // First bending frequency of a uniform cantilever: omega1 = 1.8751^2 sqrt(EI / (m L^3)).
 TEST(ExplicitNewmark, FirstBendingPeriodMatchesEulerBernoulli) {
     const CantileverParams p = reference(30);

@@ -477,6 +477,7 @@ SPINE_FE_INLINE void assembleBeamBatch(const FeModel& model, const FeState& stat
 // tangent, the block tangent (zeroed first) scaled by cK.
 SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, FeWorkspace& ws,
                                    bool tangent, double cK) {
+    ws.elementsInFint = false;
     zeroDoubles(ws.fintElements.data(), static_cast<std::size_t>(ws.fintElements.size()));
     BlockLdlt& K = ws.blockSolver;
     if (tangent) { // the other blocks are stored into by their first writer
@@ -535,9 +536,25 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
 }
 
 // The load terms of the configuration (x, R) with load scale lambda and spring inputs: the spring
-// forces (fint = fintElements + springs), the applied loads (fext) and their energies.
+// forces (fint = fintElements + springs), the applied loads (fext) and their energies. Without an
+// active spring fint is the element forces: the vectors are swapped, not copied, and
+// ws.elementsInFint records where the element forces are.
 void assembleLoadForces(const FeModel& model, const FeState& state, FeWorkspace& ws) {
-    copyDoubles(ws.fint.data(), ws.fintElements.data(), static_cast<std::size_t>(ws.fint.size()));
+    const auto n6 = static_cast<std::size_t>(ws.fint.size());
+    const bool springs = std::any_of(state.springStiffness.begin(), state.springStiffness.end(),
+                                     [](double k) { return k > 0; });
+    if (!springs) {
+        if (!ws.elementsInFint) {
+            ws.fint.swap(ws.fintElements);
+            ws.elementsInFint = true;
+        }
+    } else {
+        if (ws.elementsInFint) {
+            copyDoubles(ws.fintElements.data(), ws.fint.data(), n6);
+            ws.elementsInFint = false;
+        }
+        copyDoubles(ws.fint.data(), ws.fintElements.data(), n6);
+    }
     zeroDoubles(ws.fext.data(), static_cast<std::size_t>(ws.fext.size()));
     ws.energies.spring = 0;
     ws.energies.external = 0;

@@ -27,18 +27,19 @@ struct FeWorkspace {
     /// The tangent as a scalar sparse upper triangle in the permuted free-DOF numbering; filled
     /// only on request (FeAssembler::Options::sparseTangent; checks and tests).
     FeModel::SparseMatrix K;
-    Eigen::VectorXd fint;         ///< 6N internal forces (elements + springs)
-    Eigen::VectorXd fext;         ///< 6N applied loads (scaled by loadScale)
-    Eigen::VectorXd fintElements; ///< 6N: the beams' and trusses' part of fint
-    Eigen::VectorXd rhs;          ///< free DOFs
-    Eigen::VectorXd delta;        ///< free DOFs
-    Eigen::VectorXd stepDelta;    ///< free DOFs, increment over a time step
-    Eigen::VectorXd residual6n;   ///< 6N residual (fixed DOFs 0), the block solver's right side
-    Eigen::VectorXd delta6n;      ///< 6N Newton correction (fixed DOFs 0)
-    Eigen::VectorXd step6n;       ///< 6N increment over a time step (fixed DOFs 0)
-    Eigen::VectorXd work6n;       ///< 6N scratch
-    Eigen::VectorXd work6n2;      ///< 6N scratch
-    Eigen::VectorXd fintPrev;     ///< 6N, internal forces at the start of the step (explicit)
+    Eigen::VectorXd fint; ///< 6N internal forces (elements + springs)
+    Eigen::VectorXd fext; ///< 6N applied loads (scaled by loadScale)
+    /// 6N: the beams' and trusses' part of fint (in fint instead if elementsInFint).
+    Eigen::VectorXd fintElements;
+    Eigen::VectorXd rhs;        ///< free DOFs
+    Eigen::VectorXd delta;      ///< free DOFs
+    Eigen::VectorXd stepDelta;  ///< free DOFs, increment over a time step
+    Eigen::VectorXd residual6n; ///< 6N residual (fixed DOFs 0), the block solver's right side
+    Eigen::VectorXd delta6n;    ///< 6N Newton correction (fixed DOFs 0)
+    Eigen::VectorXd step6n;     ///< 6N increment over a time step (fixed DOFs 0)
+    Eigen::VectorXd work6n;     ///< 6N scratch
+    Eigen::VectorXd work6n2;    ///< 6N scratch
+    Eigen::VectorXd fintPrev;   ///< 6N, internal forces at the start of the step (explicit)
     /// 6N: fext - fint - damping forces at the start of the step (the implicit HHT term).
     Eigen::VectorXd forcePrev;
     /// 6N: the same at the implicit step's last evaluation (swapped with forcePrev on success).
@@ -66,6 +67,9 @@ struct FeWorkspace {
         std::vector<Eigen::Vector3d> springTarget;
         std::vector<double> springStiffness;
     } lastEvaluation;
+    /// The element forces are held by fint, not fintElements (no active spring: the assembler
+    /// swaps the vectors instead of copying; fintElements is then stale).
+    bool elementsInFint = false;
     /// N: root sum of squares of the element end forces (a reference for convergence tests when
     /// the loads are internal, e.g. a follower load, and fext and the reactions vanish).
     double internalForceScale = 0;

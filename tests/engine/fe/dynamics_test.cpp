@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace spine::engine {
@@ -308,6 +309,57 @@ TEST(Robustness, ExplicitStepBeyondStabilityIsRolledBackAndReported) {
         }
     }
     EXPECT_TRUE(failed);
+}
+
+// A non-finite implicit step (a haptic spring with a NaN target) is rolled back and reported; the
+// step after it, with valid inputs again, is bitwise that of a run without the failed step (the
+// start-of-step forces and the configuration kept by the rollback).
+TEST(Robustness, ImplicitNonFiniteStepIsRolledBackAndTheNextStepIsUnaffected) {
+    const CantileverParams p = reference(10);
+    FeModelSpec spec = withTipLoad(p, 0.5);
+    FeSpringSpec spring;
+    spring.at.node = p.elements;
+    spring.target = Eigen::Vector3d(p.length, 0.02, 0);
+    spec.springs.push_back(spring); // stiffness 0: off
+    auto model = FeModel::compile(spec);
+    FeImplicitOptions o;
+    o.dt = 2e-3;
+    o.tolerance = 1e-10;
+    o.maxIterations = 20;
+    const FeImplicitIntegrator im(*model, o);
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 0.5);
+    im.initialize(s, ws);
+    for (int i = 0; i < 5; ++i) {
+        ASSERT_TRUE(im.step(s, ws).ok());
+    }
+    FeWorkspace wsRef = ws;
+    FeState ref = s;
+    s.springStiffness[0] = 50;
+    s.springTarget[0].y() = std::numeric_limits<double>::quiet_NaN();
+    const FeSolveReport bad = im.step(s, ws);
+    EXPECT_EQ(bad.status, FeStatus::Diverged);
+    EXPECT_FALSE(bad.message.empty());
+    for (std::size_t n = 0; n < s.x.size(); ++n) {
+        EXPECT_EQ(s.u[n], ref.u[n]);
+        EXPECT_EQ(s.x[n], ref.x[n]);
+        EXPECT_EQ(s.R[n], ref.R[n]);
+    }
+    EXPECT_EQ(s.v, ref.v);
+    EXPECT_EQ(s.a, ref.a);
+    EXPECT_EQ(s.time, ref.time);
+    s.springStiffness[0] = 0;
+    s.springTarget[0] = ref.springTarget[0];
+    for (int i = 0; i < 3; ++i) {
+        ASSERT_TRUE(im.step(s, ws).ok());
+        ASSERT_TRUE(im.step(ref, wsRef).ok());
+    }
+    for (std::size_t n = 0; n < s.x.size(); ++n) {
+        EXPECT_EQ(s.u[n], ref.u[n]) << "node " << n;
+        EXPECT_EQ(s.R[n], ref.R[n]) << "node " << n;
+    }
+    EXPECT_EQ(s.v, ref.v);
+    EXPECT_EQ(s.a, ref.a);
 }
 
 } // namespace

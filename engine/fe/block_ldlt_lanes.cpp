@@ -44,6 +44,28 @@ constexpr int kOffVa = 57;
 constexpr int kOffU = 93;
 constexpr int kStepVectors = 99;
 
+// Where the factor of one step is. A group assembled in lanes keeps it in its input, which the
+// step has read (L, 1/D and u over the pivot blocks, Vn over the blocks with the next pivots),
+// only Va apart: less memory to stream through for the large models.
+struct StepFactor {
+    V8* L;
+    V8* dinv;
+    V8* Vn;
+    V8* Va;
+    V8* u;
+};
+
+SPINE_FE_INLINE StepFactor stepFactor(const FeBlockStructure::LaneGroup& g, int k, V8* store,
+                                      V8* input) {
+    const std::ptrdiff_t step = g.firstStep + k;
+    V8* f = store + step * kStepVectors;
+    if (g.assembled) {
+        V8* in = input + step * (BlockLdlt::kLaneInputStep / kL);
+        return {in, in + 15, in + 36, f, in + 21};
+    }
+    return {f + kOffL, f + kOffDinv, f + kOffVn, f + kOffVa, f + kOffU};
+}
+
 SPINE_FE_INLINE V8 gather(const double* const* p, int e) {
     return V8{p[0][e], p[1][e], p[2][e], p[3][e], p[4][e], p[5][e], p[6][e], p[7][e]};
 }
@@ -222,8 +244,8 @@ struct LaneCarry {
 
 // Forward substitution of one step: u = D^-1 L^-1 (x_p + carried update), the updates of x_next
 // (replaces c.xn) and x_anchor (added to c.xa).
-SPINE_FE_INLINE void laneForward(const V8* __restrict F, const StepPointers& ptr, bool first,
-                                 LaneCarry& c, V8* __restrict uOut) {
+SPINE_FE_INLINE void laneForward(const StepFactor& F, const StepPointers& ptr, bool first,
+                                 LaneCarry& c) {
     V8 z[6];
 #pragma GCC unroll 6
     for (int i = 0; i < 6; ++i) {
@@ -236,23 +258,23 @@ SPINE_FE_INLINE void laneForward(const V8* __restrict F, const StepPointers& ptr
     for (int j = 0; j < 6; ++j) {
 #pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
-            z[i] -= F[kOffL + strict(i, j)] * z[j];
+            z[i] -= F.L[strict(i, j)] * z[j];
         }
     }
     V8 u[6];
 #pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        u[j] = z[j] * F[kOffDinv + j];
-        uOut[j] = u[j];
+        u[j] = z[j] * F.dinv[j];
+        F.u[j] = u[j];
     }
 #pragma GCC unroll 6
     for (int i = 0; i < 6; ++i) {
-        V8 n = F[kOffVn + i] * -u[0];
-        V8 a = c.xa[i] - F[kOffVa + i] * u[0];
+        V8 n = F.Vn[i] * -u[0];
+        V8 a = c.xa[i] - F.Va[i] * u[0];
 #pragma GCC unroll 5
         for (int j = 1; j < 6; ++j) {
-            n -= F[kOffVn + 6 * j + i] * u[j];
-            a -= F[kOffVa + 6 * j + i] * u[j];
+            n -= F.Vn[6 * j + i] * u[j];
+            a -= F.Va[6 * j + i] * u[j];
         }
         c.xn[i] = n;
         c.xa[i] = a;
@@ -261,7 +283,9 @@ SPINE_FE_INLINE void laneForward(const V8* __restrict F, const StepPointers& ptr
 
 // One step: factor of the eight pivots into F, Schur updates into the carry. False if a pivot
 // is zero or not finite.
-SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c, V8* __restrict F) {
+// (The factor may overwrite the step's input, read first: no restrict on its pointers.)
+SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
+                              const StepFactor& F) {
     // L D L^T of the pivot block, right-looking on its lower triangle (21 vectors, which stay
     // in registers). Its entries come from the transposed tiles 0, 8, 16 and 28 of the blocks.
     V8 a[21];
@@ -318,12 +342,12 @@ SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
         const V8 d = a[lower(j, j)];
         dinv[j] = 1.0 / d;
         check += dinv[j] * 0.0 + d * 0.0;
-        F[kOffDinv + j] = dinv[j];
+        F.dinv[j] = dinv[j];
         V8 l[6];
 #pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
             l[i] = a[lower(i, j)] * dinv[j];
-            F[kOffL + strict(i, j)] = l[i];
+            F.L[strict(i, j)] = l[i];
         }
         // Trailing update with the unscaled column: a(i, q) -= L(i, j) D_j L(q, j).
 #pragma GCC unroll 6
@@ -334,14 +358,16 @@ SPINE_FE_INLINE bool laneStep(const StepPointers& ptr, bool first, LaneCarry& c,
             }
         }
     }
-    const V8* Lf = F + kOffL;
+    const V8* Lf = F.L;
     // V = A L^-T for the next and the anchor blocks (column j: A(:, j) - sum_m<j L(j, m) V(:, m)).
-    V8* Vn = F + kOffVn;
-    V8* Va = F + kOffVa;
+    V8* Vn = F.Vn;
+    V8* Va = F.Va;
     if (ptr.inNext != nullptr) {
+        if (ptr.inNext != Vn) {
 #pragma GCC unroll 36
-        for (int e = 0; e < 36; ++e) {
-            Vn[e] = ptr.inNext[e];
+            for (int e = 0; e < 36; ++e) {
+                Vn[e] = ptr.inNext[e];
+            }
         }
     } else {
         loadBlockTransposed(ptr.next, Vn);
@@ -482,15 +508,16 @@ SPINE_FE_INLINE void laneFlushX(const FeBlockStructure& s, const FeBlockStructur
 
 SPINE_FE_HOT
 bool BlockLdlt::factorizeLanes(const FeBlockStructure& s, double* x) {
-    V8* F = reinterpret_cast<V8*>(laneData());
+    V8* store = reinterpret_cast<V8*>(laneData());
     const double* blocks = m_blocks.front().data();
-    const double* input = laneInputData();
+    double* input = laneInputData();
     LaneCarry c;
     StepPointers ptr;
     for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
-        for (int k = 0; k < g.steps; ++k, F += kStepVectors) {
+        for (int k = 0; k < g.steps; ++k) {
             stepPointers(s, g, k, blocks, input, x, m_identity.data(), m_zeroBlock.data(),
                          m_dummyX.data(), ptr);
+            const StepFactor F = stepFactor(g, k, store, reinterpret_cast<V8*>(input));
             if (!laneStep(ptr, k == 0, c, F)) {
                 return false;
             }
@@ -500,7 +527,7 @@ bool BlockLdlt::factorizeLanes(const FeBlockStructure& s, double* x) {
                         v = V8{};
                     }
                 }
-                laneForward(F, ptr, k == 0, c, F + kOffU);
+                laneForward(F, ptr, k == 0, c);
             }
         }
         laneFlushBlocks(s, g, m_blocks.front().data(), c);
@@ -513,21 +540,22 @@ bool BlockLdlt::factorizeLanes(const FeBlockStructure& s, double* x) {
 
 SPINE_FE_HOT
 void BlockLdlt::forwardLanes(const FeBlockStructure& s, double* x) const {
-    const V8* F = reinterpret_cast<const V8*>(laneData());
+    // (u goes to the factor's storage: mutable, as the factor of a const solver is.)
+    V8* store = const_cast<V8*>(reinterpret_cast<const V8*>(laneData()));
+    V8* input = const_cast<V8*>(reinterpret_cast<const V8*>(laneInputData()));
     const double* blocks = m_blocks.front().data();
-    const double* input = laneInputData();
     LaneCarry c;
     StepPointers ptr;
     for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
-        for (int k = 0; k < g.steps; ++k, F += kStepVectors) {
-            stepPointers(s, g, k, blocks, input, x, m_identity.data(), m_zeroBlock.data(),
-                         m_dummyX.data(), ptr);
+        for (int k = 0; k < g.steps; ++k) {
+            stepPointers(s, g, k, blocks, reinterpret_cast<const double*>(input), x,
+                         m_identity.data(), m_zeroBlock.data(), m_dummyX.data(), ptr);
             if (k == 0) {
                 for (V8& v : c.xa) {
                     v = V8{};
                 }
             }
-            laneForward(F, ptr, k == 0, c, const_cast<V8*>(F) + kOffU);
+            laneForward(stepFactor(g, k, store, input), ptr, k == 0, c);
         }
         laneFlushX(s, g, c, x);
     }
@@ -535,10 +563,9 @@ void BlockLdlt::forwardLanes(const FeBlockStructure& s, double* x) const {
 
 SPINE_FE_HOT
 void BlockLdlt::backwardLanes(const FeBlockStructure& s, double* x) const {
-    const V8* F = reinterpret_cast<const V8*>(laneData());
+    V8* store = const_cast<V8*>(reinterpret_cast<const V8*>(laneData()));
+    V8* input = const_cast<V8*>(reinterpret_cast<const V8*>(laneInputData()));
     for (const FeBlockStructure::LaneGroup& g : s.laneGroups) {
-        const V8* G = F;
-        F += static_cast<std::ptrdiff_t>(g.steps) * kStepVectors;
         // The anchors' and the last pivots' other neighbours' x (solved already).
         const double* xa[kL];
         const double* xn[kL];
@@ -564,23 +591,23 @@ void BlockLdlt::backwardLanes(const FeBlockStructure& s, double* x) const {
             next[i] = gather(xn, i);
         }
         for (int k = g.steps; k-- > 0;) {
-            const V8* S = G + static_cast<std::ptrdiff_t>(k) * kStepVectors;
+            const StepFactor S = stepFactor(g, k, store, input);
             // x_p = L^-T (u - D^-1 (Vn^T x_next + Va^T x_anchor)).
             V8 y[6];
 #pragma GCC unroll 6
             for (int j = 0; j < 6; ++j) {
-                V8 t = S[kOffVn + 6 * j] * next[0] + S[kOffVa + 6 * j] * anchor[0];
+                V8 t = S.Vn[6 * j] * next[0] + S.Va[6 * j] * anchor[0];
 #pragma GCC unroll 5
                 for (int i = 1; i < 6; ++i) {
-                    t += S[kOffVn + 6 * j + i] * next[i] + S[kOffVa + 6 * j + i] * anchor[i];
+                    t += S.Vn[6 * j + i] * next[i] + S.Va[6 * j + i] * anchor[i];
                 }
-                y[j] = S[kOffU + j] - S[kOffDinv + j] * t;
+                y[j] = S.u[j] - S.dinv[j] * t;
             }
 #pragma GCC unroll 6
             for (int j = 5; j >= 0; --j) {
 #pragma GCC unroll 5
                 for (int i = j + 1; i < 6; ++i) {
-                    y[j] -= S[kOffL + strict(i, j)] * y[i];
+                    y[j] -= S.L[strict(i, j)] * y[i];
                 }
             }
             for (int l = 0; l < g.lanes; ++l) {

@@ -490,12 +490,21 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
     double* fint = ws.fintElements.data();
 
     // Beams four at a time (one per vector lane): those without offsets first, then those with.
-    for (const FeBeamBatch& batch : model.beamBatches) {
-        assembleBeamBatch(model, state, batch, nullptr, tangent, cK, fint, strain, forceScale2, K);
-    }
-    // The lane groups' beams, straight into their input (in the order of the steps).
-    for (const FeLaneBeamBatch& lb : model.laneBeamBatches) {
-        assembleBeamBatch(model, state, lb.batch, &lb, tangent, cK, fint, strain, forceScale2, K);
+    if (!tangent && !model.forceBatches.empty()) {
+        for (const FeBeamBatch& batch : model.forceBatches) {
+            assembleBeamBatch(model, state, batch, nullptr, false, cK, fint, strain, forceScale2,
+                              K);
+        }
+    } else {
+        for (const FeBeamBatch& batch : model.beamBatches) {
+            assembleBeamBatch(model, state, batch, nullptr, tangent, cK, fint, strain, forceScale2,
+                              K);
+        }
+        // The lane groups' beams, straight into their input (in the order of the steps).
+        for (const FeLaneBeamBatch& lb : model.laneBeamBatches) {
+            assembleBeamBatch(model, state, lb.batch, &lb, tangent, cK, fint, strain, forceScale2,
+                              K);
+        }
     }
     // Trusses: chord tangent k (3x3) only.
     Matrix3d kt = Matrix3d::Zero();

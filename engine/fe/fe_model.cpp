@@ -399,22 +399,30 @@ void FeModel::build() {
     buildBlockStructure();
     std::vector<char> laneBeam(beams.size(), 0);
     buildLaneAssembly(laneBeam);
-    beamBatches.clear();
-    for (const bool withOffsets : {false, true}) {
-        bool open = false;
-        for (std::size_t e = 0; e < beams.size(); ++e) {
-            const FeBeam& b = beams[e];
-            if ((b.offset[0] || b.offset[1]) != withOffsets || laneBeam[e]) {
-                continue;
+    // Batches in beam order (consecutive beams of a chain side by side), without offsets first:
+    // all beams for the forces alone, the beams but the lane beams with the tangent.
+    auto batchesOf = [this](const std::vector<char>& skip) {
+        std::vector<FeBeamBatch> out;
+        for (const bool withOffsets : {false, true}) {
+            bool open = false;
+            for (std::size_t e = 0; e < beams.size(); ++e) {
+                const FeBeam& b = beams[e];
+                if ((b.offset[0] || b.offset[1]) != withOffsets || skip[e]) {
+                    continue;
+                }
+                if (!open || out.back().count == 4) {
+                    out.emplace_back();
+                    open = true;
+                }
+                FeBeamBatch& batch = out.back();
+                batch.beam[static_cast<std::size_t>(batch.count++)] = static_cast<int>(e);
             }
-            if (!open || beamBatches.back().count == 4) {
-                beamBatches.emplace_back();
-                open = true;
-            }
-            FeBeamBatch& batch = beamBatches.back();
-            batch.beam[static_cast<std::size_t>(batch.count++)] = static_cast<int>(e);
         }
-    }
+        return out;
+    };
+    beamBatches = batchesOf(laneBeam);
+    forceBatches = laneBeamBatches.empty() ? std::vector<FeBeamBatch>()
+                                           : batchesOf(std::vector<char>(beams.size(), 0));
     auto fillBatch = [this](FeBeamBatch& batch) {
         for (int l = 0; l < 4; ++l) {
             const int e = batch.beam[static_cast<std::size_t>(std::min(l, batch.count - 1))];
@@ -431,6 +439,9 @@ void FeModel::build() {
     }
     for (FeLaneBeamBatch& lb : laneBeamBatches) {
         fillBatch(lb.batch);
+    }
+    for (FeBeamBatch& batch : forceBatches) {
+        fillBatch(batch);
     }
     // First writes of the assembly (in its order: the batches lane by lane, then the trusses):
     // a beam that first touches a block stores into it (every beam scatters through the chord

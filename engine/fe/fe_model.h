@@ -199,6 +199,9 @@ public:
     std::vector<FeElementBlocks> beamBlocks, trussBlocks;
     std::vector<FeBeamBatch> beamBatches; ///< the beams (but the lane beams), four at a time
     std::vector<FeLaneBeamBatch> laneBeamBatches; ///< by group, step, half
+    /// With lane beam batches: all beams in beamBatches' order, for the forces alone (the
+    /// explicit step: a chain's consecutive beams side by side read neighbouring node states).
+    std::vector<FeBeamBatch> forceBatches;
     /// Per step of the assembled lane groups: its pivots' masses and isotropic rotational
     /// inertias by lane (0 for an idle lane), if every one is isotropic (else not listed: the
     /// step's pivots get theirs one by one).

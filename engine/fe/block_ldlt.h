@@ -9,7 +9,9 @@
 //   the loaded nodes' diagonal blocks): block LU with a partially pivoted inverse of each pivot
 //   block and a separate upper-triangle copy of the off-diagonal blocks.
 // The fixed DOFs of partially fixed nodes are masked (identity rows) at factorisation; fully fixed
-// nodes are not in the system. Nothing allocates after allocate().
+// nodes are not in the system. The lane groups at the front of the elimination order (the disc
+// chains) are factorised eight at a time in structure-of-arrays form (block_ldlt_lanes.cpp).
+// Nothing allocates after allocate().
 #pragma once
 
 #include <Eigen/Core>

@@ -4,10 +4,13 @@
 // form: every entry of a pivot's 6x6 blocks is one vector holding that entry for the eight
 // runs. Each step of a group eliminates the k-th pivot of every run with the same arithmetic as
 // the node-by-node kernels of block_ldlt.cpp (L D L^T of the pivot block, V = A L^-T for its two
-// neighbours, three Schur updates), with no shuffles or broadcasts, and its dependency chain
-// runs beside seven others. What a run passes from one pivot to the next (the Schur update of
-// the next pivot block, its coupling with the anchor, the forward substitution's update) stays
-// in vectors; the anchor's updates are summed per run and added to the anchor's blocks once, at
+// neighbours, three Schur updates), with no broadcasts or horizontal sums, and its dependency
+// chain runs beside seven others. The assembled node blocks come in through 8x8 transpositions;
+// a group assembled in lanes (LaneGroup::assembled) has its pivot and next blocks in
+// structure-of-arrays form already (BlockLdlt::laneInput, written by the assembler), and its
+// factor overwrites them. What a run passes from one pivot to the next (the Schur update of the
+// next pivot block, its coupling with the anchor, the forward substitution's update) stays in
+// vectors; the anchor's updates are summed per run and added to the anchor's blocks once, at
 // the end of the group, as are the updates of the last pivot's other neighbour.
 #include "engine/fe/block_ldlt.h"
 

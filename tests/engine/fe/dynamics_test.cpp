@@ -43,6 +43,28 @@ double totalEnergy(const FeModel& m, const FeState& s, FeWorkspace& ws) {
     return ws.energies.strain + ws.energies.external + FeAssembler::kineticEnergy(m, s);
 }
 
+// Three implicit steps of s in ws, which holds the record of the last evaluation, and of a copy
+// of s in a copy of ws without it; returns that copy.
+FeState threeStepsWithoutTheRecord(const FeImplicitIntegrator& im, FeState& s, FeWorkspace& ws) {
+    FeWorkspace noRecord = ws;
+    noRecord.lastEvaluation.valid = false;
+    FeState s2 = s;
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(im.step(s, ws).ok());
+        EXPECT_TRUE(im.step(s2, noRecord).ok());
+    }
+    return s2;
+}
+
+// Implicit steps of 2 ms iterated to convergence (Newton to 1e-10, at most 20 iterations).
+FeImplicitOptions convergedOptions() {
+    FeImplicitOptions o;
+    o.dt = 2e-3;
+    o.tolerance = 1e-10;
+    o.maxIterations = 20;
+    return o;
+}
+
 // Release from the static deflection under a tip load, then undamped free vibration.
 FeState deflected(const FeModel& model, FeWorkspace& ws) {
     FeState s = FeState::initial(model, 0.0);
@@ -82,11 +104,8 @@ TEST(ImplicitNewmark, TrapezoidalConservesEnergyAndHhtDissipates) {
     for (const double alpha : {0.0, -0.2}) {
         FeWorkspace ws(*model);
         FeState s = deflected(*model, ws);
-        FeImplicitOptions o;
-        o.dt = 2e-3;
+        FeImplicitOptions o = convergedOptions();
         o.alpha = alpha;
-        o.tolerance = 1e-10;
-        o.maxIterations = 20;
         FeImplicitIntegrator im(*model, o);
         im.initialize(s, ws);
         const double e0 = totalEnergy(*model, s, ws);
@@ -114,11 +133,7 @@ TEST(ImplicitNewmark, StepAfterAChangedStateMatchesTheStepWithoutReuse) {
     spec.constraints[0].fixed.fill(true);
     spec.constraints[0].value[1] = 0.01; // base at y = 1 cm times the load scale
     auto model = FeModel::compile(spec);
-    FeImplicitOptions o;
-    o.dt = 2e-3;
-    o.tolerance = 1e-10;
-    o.maxIterations = 20;
-    const FeImplicitIntegrator im(*model, o);
+    const FeImplicitIntegrator im(*model, convergedOptions());
     for (int change = 0; change < 3; ++change) {
         FeWorkspace ws(*model);
         FeState s = FeState::initial(*model, 0.5);
@@ -132,13 +147,7 @@ TEST(ImplicitNewmark, StepAfterAChangedStateMatchesTheStepWithoutReuse) {
         } else if (change == 2) {
             s.loadScale = 0.6;
         }
-        FeWorkspace noRecord = ws;
-        noRecord.lastEvaluation.valid = false;
-        FeState s2 = s;
-        for (int i = 0; i < 3; ++i) {
-            ASSERT_TRUE(im.step(s, ws).ok());
-            ASSERT_TRUE(im.step(s2, noRecord).ok());
-        }
+        const FeState s2 = threeStepsWithoutTheRecord(im, s, ws);
         for (std::size_t n = 0; n < s.x.size(); ++n) {
             EXPECT_EQ(s.u[n], s2.u[n]) << "change " << change << " node " << n;
             EXPECT_EQ(s.x[n], s2.x[n]) << "change " << change << " node " << n;
@@ -184,13 +193,7 @@ TEST(ImplicitNewmark, StepAfterChangedLoadInputsMatchesTheStepWithoutReuse) {
         } else if (change == 3) {
             s.springTarget[0].y() += 0.01;
         }
-        FeWorkspace noRecord = ws;
-        noRecord.lastEvaluation.valid = false;
-        FeState s2 = s;
-        for (int i = 0; i < 3; ++i) {
-            ASSERT_TRUE(im.step(s, ws).ok());
-            ASSERT_TRUE(im.step(s2, noRecord).ok());
-        }
+        const FeState s2 = threeStepsWithoutTheRecord(im, s, ws);
         const double tol = change == 3 ? 1e-12 : 0.0;
         for (std::size_t n = 0; n < s.x.size(); ++n) {
             EXPECT_LE((s.u[n] - s2.u[n]).norm(), tol * p.length) << "change " << change;
@@ -322,11 +325,7 @@ TEST(Robustness, ImplicitNonFiniteStepIsRolledBackAndTheNextStepIsUnaffected) {
     spring.target = Eigen::Vector3d(p.length, 0.02, 0);
     spec.springs.push_back(spring); // stiffness 0: off
     auto model = FeModel::compile(spec);
-    FeImplicitOptions o;
-    o.dt = 2e-3;
-    o.tolerance = 1e-10;
-    o.maxIterations = 20;
-    const FeImplicitIntegrator im(*model, o);
+    const FeImplicitIntegrator im(*model, convergedOptions());
     FeWorkspace ws(*model);
     FeState s = FeState::initial(*model, 0.5);
     im.initialize(s, ws);

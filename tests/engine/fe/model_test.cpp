@@ -16,18 +16,25 @@
 namespace spine::engine {
 namespace {
 
-// The chapter discretisation (28 beams per disc): the factorised tangent solves the linear system
-// and the Newton linearisation error is quadratic in the step (consistent tangent).
-TEST(SpineTangent, ChapterDiscretisationTangentIsConsistent) {
+// The default spine, pelvis fixed, with the chapter's 40 N posterior->anterior force on T1.
+SpineFeModel spineWithT1Force(int elementsPerDisc, bool follower) {
     SpineFeOptions opt;
-    opt.elementsPerDisc = 28;
+    opt.elementsPerDisc = elementsPerDisc;
     SpineFeModel m =
         buildSpineFeModel(buildSpine(defaultSpineSpec()), SpineFeParameters::loadDefault(), opt);
     m.fixPelvis();
     FeForceSpec f;
     f.at.node = m.nodeOf("T1");
     f.force = Eigen::Vector3d(40.0, 0, 0);
+    f.follower = follower;
     m.spec.forces.push_back(f);
+    return m;
+}
+
+// The chapter discretisation (28 beams per disc): the factorised tangent solves the linear system
+// and the Newton linearisation error is quadratic in the step (consistent tangent).
+TEST(SpineTangent, ChapterDiscretisationTangentIsConsistent) {
+    SpineFeModel m = spineWithT1Force(28, false);
     auto model = FeModel::compile(m.spec);
     FeState st = FeState::initial(*model, 1e-3);
     FeWorkspace ws(*model);
@@ -80,16 +87,7 @@ class BlockSolverLanes : public ::testing::TestWithParam<LaneCase> {};
 
 TEST_P(BlockSolverLanes, SolvesLikeADenseLu) {
     const LaneCase c = GetParam();
-    SpineFeOptions opt;
-    opt.elementsPerDisc = c.elementsPerDisc;
-    SpineFeModel m =
-        buildSpineFeModel(buildSpine(defaultSpineSpec()), SpineFeParameters::loadDefault(), opt);
-    m.fixPelvis();
-    FeForceSpec f;
-    f.at.node = m.nodeOf("T1");
-    f.force = Eigen::Vector3d(40.0, 0, 0);
-    f.follower = c.follower;
-    m.spec.forces.push_back(f);
+    SpineFeModel m = spineWithT1Force(c.elementsPerDisc, c.follower);
     if (c.fixDiscNode) { // the middle node of the L2-L3 disc: its rotations held
         int node = -1;
         for (std::size_t n = 0; n < m.spec.nodes.size(); ++n) {

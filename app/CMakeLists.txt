@@ -3,12 +3,20 @@
 # The workstation's window, dialogs and batch modes, as a library so the GUI tests can drive
 # them in-process. (translations/ runs lupdate over spine_widgets, spinelab_app and spinelab.)
 add_library(spinelab_app STATIC
+    autosave.cpp
+    autosave.h
     language.cpp
     language.h
     main_window.cpp
     main_window.h
+    main_window_cases.cpp
+    main_window_results.cpp
+    radiograph_tools.cpp
+    radiograph_tools.h
     screenshot_mode.cpp
     screenshot_mode.h
+    solve_runner.cpp
+    solve_runner.h
     spec_change_command.cpp
     spec_change_command.h
     spine_document.cpp
@@ -17,10 +25,6 @@ add_library(spinelab_app STATIC
     spine_loading.h
 )
 add_library(spine::app ALIAS spinelab_app)
-# Tool groups list their sources in their own fragment: target_sources(spinelab_app PRIVATE ...).
-foreach(_part cases results radiographs)
-    include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
-endforeach()
 target_include_directories(spinelab_app PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(spinelab_app PROPERTIES AUTOMOC ON)
 target_link_libraries(spinelab_app PUBLIC spine::widgets spine::engine Qt6::Widgets)
@@ -40,6 +44,8 @@ spinelab_target_defaults(spinelab)
 # tests can run them in-process through spine::app::cli::runCli(); add new commands to it and to the
 # dispatch table in cli/cli_command.cpp.
 add_library(spinelab_cli STATIC
+    cli/case_commands.cpp
+    cli/case_commands.h
     cli/cli_command.cpp
     cli/cli_command.h
     cli/customise_command.cpp
@@ -50,11 +56,14 @@ add_library(spinelab_cli STATIC
     cli/info_command.h
     cli/measure_command.cpp
     cli/measure_command.h
+    cli/project_command.cpp
+    cli/project_command.h
     cli/solve_command.cpp
     cli/solve_command.h
+    cli/surfaces_command.cpp
+    cli/surfaces_command.h
 )
 add_library(spine::cli ALIAS spinelab_cli)
-include(${CMAKE_CURRENT_LIST_DIR}/cli/project_commands.cmake OPTIONAL)
 target_include_directories(spinelab_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spinelab_cli PUBLIC spine::engine PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(spinelab_cli PRIVATE SPINELAB_VERSION="${PROJECT_VERSION}")

@@ -3,7 +3,7 @@
 
 #include "app/spine_loading.h"
 #include "engine/anatomy/spine_anatomy.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 #include "widgets/spine_view.h"
 
 #include <QMainWindow>

@@ -3,7 +3,7 @@
 // editing while it solves.
 #pragma once
 
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 
 #include <QObject>
 #include <QString>

@@ -4,8 +4,8 @@
 // the engine runs before a solve. Every change is one undoable edit through CaseEditor.
 #pragma once
 
-#include "engine/fe/case_validation.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/case_validation.h"
+#include "engine/cases/spine_case.h"
 #include "engine/project/project.h"
 
 #include <QAbstractTableModel>

@@ -4,7 +4,7 @@
 // options for the 3D view, and export of tables (CSV) and plots (PNG, SVG).
 #pragma once
 
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 
 #include <QString>
 #include <QStringList>

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
-#include "engine/fe/spine_fe_results.h"
+#include "engine/cases/spine_fe_results.h"
 
 #include <Eigen/Geometry>
 

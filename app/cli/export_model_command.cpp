@@ -1,6 +1,6 @@
 #include "app/cli/export_model_command.h"
 
-#include "engine/fe/case_runner.h"
+#include "app/cli/case_commands.h"
 
 #include <ostream>
 
@@ -44,7 +44,7 @@ int runExportModel(std::span<const std::string> args, CliIo io) {
                   "--help'.\n";
         return kExitUsage;
     }
-    return engine::runExportModelCommand(casePath, io.out, io.err, output);
+    return runExportModelCommand(casePath, io.out, io.err, output);
 }
 
 } // namespace spine::app::cli

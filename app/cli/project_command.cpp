@@ -1,8 +1,10 @@
 #include "app/cli/project_command.h"
 
+#include "app/cli/case_commands.h"
+
 #include "engine/anatomy/spec_json.h"
-#include "engine/fe/case_runner.h"
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_results_io.h"
+#include "engine/cases/case_validation.h"
 #include "engine/project/project.h"
 
 #include <nlohmann/json.hpp>

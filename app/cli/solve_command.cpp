@@ -1,6 +1,6 @@
 #include "app/cli/solve_command.h"
 
-#include "engine/fe/case_runner.h"
+#include "app/cli/case_commands.h"
 
 #include <ostream>
 
@@ -44,7 +44,7 @@ int runSolve(std::span<const std::string> args, CliIo io) {
         io.err << "spinelab-cli solve: missing CASE.json. Try 'spinelab-cli solve --help'.\n";
         return kExitUsage;
     }
-    return engine::runSolveCommand(casePath, io.out, io.err, output);
+    return runSolveCommand(casePath, io.out, io.err, output);
 }
 
 } // namespace spine::app::cli

@@ -11,7 +11,7 @@
 
 #include "engine/anatomy/measures.h"
 #include "engine/anatomy/spine_spec.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 #include "engine/io/radiograph_study.h"
 #include "engine/io/scanned_surface.h"
 

@@ -2,7 +2,7 @@
 # Benchmark installed (libbenchmark-dev) it also runs the steps as Google Benchmark benchmarks
 # (spinelab-bench --gbench); the default output is the table.
 add_executable(spinelab-bench spinelab_bench.cpp)
-target_link_libraries(spinelab-bench PRIVATE spine::fe)
+target_link_libraries(spinelab-bench PRIVATE spine::cases)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
     target_link_libraries(spinelab-bench PRIVATE benchmark::benchmark)

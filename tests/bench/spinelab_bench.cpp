@@ -14,12 +14,12 @@
 // thread (one core's capacity, robust on a shared machine) and per wall-clock second.
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/cases/spine_fe_model.h"
 #include "engine/fe/fe_assembler.h"
 #include "engine/fe/fe_configuration.h"
 #include "engine/fe/fe_explicit_integrator.h"
 #include "engine/fe/fe_implicit_integrator.h"
 #include "engine/fe/fe_model.h"
-#include "engine/fe/spine_fe_model.h"
 
 #if defined(SPINELAB_HAVE_GBENCH)
 #include <benchmark/benchmark.h>

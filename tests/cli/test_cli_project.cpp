@@ -5,8 +5,8 @@
 
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/case_runner.h"
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_results_io.h"
+#include "engine/cases/case_validation.h"
 #include "engine/project/project.h"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include "app/spine_document.h"
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_validation.h"
 #include "engine/project/project.h"
 #include "gui_test_window.h"
 #include "widgets/case_panel.h"

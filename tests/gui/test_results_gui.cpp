@@ -3,7 +3,7 @@
 // tables, plots and exports of ResultsPanel against a real solve of the chapter's 40 N T1 case.
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 #include "widgets/gl_check.h"
 #include "widgets/results_panel.h"
 #include "widgets/results_poses.h"

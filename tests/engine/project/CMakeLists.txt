@@ -8,7 +8,7 @@ add_executable(spine_project_tests
     results_test.cpp
     surface_export_test.cpp
 )
-target_link_libraries(spine_project_tests PRIVATE spine::project spine::fe spine::io_mesh GTest::gtest_main
+target_link_libraries(spine_project_tests PRIVATE spine::project spine::cases spine::io_mesh GTest::gtest_main
     nlohmann_json::nlohmann_json)
 spinelab_target_defaults(spine_project_tests)
 gtest_discover_tests(spine_project_tests TEST_PREFIX "project." DISCOVERY_TIMEOUT 60)

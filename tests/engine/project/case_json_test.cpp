@@ -3,7 +3,7 @@
 // back as typed, and project case objects name the field with its "cases[i]." prefix.
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 #include "engine/project/project.h"
 
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // the shipped cases are clean, and the under-constraint check agrees with the solver (a case the
 // check calls under-constrained is refused by FeModel::compile, and the other way round).
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_validation.h"
+#include "engine/cases/spine_case.h"
 #include "engine/fe/fe_model.h"
-#include "engine/fe/spine_case.h"
 #include "engine/project/project.h"
 
 #include <gtest/gtest.h>

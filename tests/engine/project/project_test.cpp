@@ -4,7 +4,7 @@
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_validation.h"
 #include "engine/project/project.h"
 
 #include <gtest/gtest.h>

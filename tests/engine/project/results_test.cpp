@@ -1,7 +1,7 @@
 // Solve control (progress, cancel after k steps keeping the frames) and the result tables (discs,
 // reactions, sweep CSV) read back against the solver's own results.
-#include "engine/fe/case_runner.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/case_results_io.h"
+#include "engine/cases/spine_case.h"
 #include "engine/project/project.h"
 
 #include <gtest/gtest.h>

@@ -2,10 +2,10 @@
 // forces and moments in the disc frame, ligament tensions, reactions at constraints, energies.
 #pragma once
 
+#include "engine/cases/spine_fe_model.h"
 #include "engine/fe/fe_model.h"
 #include "engine/fe/fe_state.h"
 #include "engine/fe/fe_workspace.h"
-#include "engine/fe/spine_fe_model.h"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 // spinelab-cli solve / export-model run as a separate process on the shipped case and on bad case
 // files: output files exist and equal the in-process solve; bad files exit 2 naming the field.
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // conditions and loads, with the vertebra and the DOF named, without throwing and without solving.
 #pragma once
 
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "engine/fe/spine_case.h"
+#include "engine/cases/spine_case.h"
 
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/spine_builder.h"

@@ -1,9 +1,9 @@
-// Headless case commands (spinelab-cli solve / export-model): read a case file, solve it or compile
-// its model, write the results (CSV + JSON) or the compiled model (JSON). Formats: docs/fe.md.
+// The results of a solved spine case and its compiled model as files: results CSV + JSON, disc
+// forces, reactions, force sweep, the compiled model as JSON. Formats: docs/fe.md.
 #pragma once
 
+#include "engine/cases/spine_case.h"
 #include "engine/fe/fe_model.h"
-#include "engine/fe/spine_case.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -11,24 +11,6 @@
 #include <vector>
 
 namespace spine::engine {
-
-inline constexpr int kCaseExitOk = 0;
-inline constexpr int kCaseExitFailure = 1; ///< the solve failed, or a file could not be written
-inline constexpr int kCaseExitBadCase =
-    2; ///< the case file is invalid (the message names the field)
-
-/// Solves the case and writes <basename>.csv (one row per vertebra and output frame) and
-/// <basename>.json (frames with vertebrae, discs, ligaments, reactions, energies). `output` is a
-/// directory, or a file path whose stem becomes the basename; empty: the current directory and
-/// the case's output.basename (default: the case file stem). Prints a per-vertebra table of the
-/// final frame to `out`, diagnostics to `err`. Returns kCaseExit*.
-int runSolveCommand(const std::filesystem::path& casePath, std::ostream& out, std::ostream& err,
-                    const std::filesystem::path& output = {});
-
-/// Compiles the case's model and writes it as JSON to `output` (a file; empty:
-/// <basename>_model.json in the current directory; "-": to `out`). Returns kCaseExit*.
-int runExportModelCommand(const std::filesystem::path& casePath, std::ostream& out,
-                          std::ostream& err, const std::filesystem::path& output = {});
 
 /// The compiled model as JSON text (format "spinelab-fe-model", docs/fe.md).
 std::string modelToJson(const SpineFeModel& spine, const FeModel& model, const SpineCase* c);
@@ -67,6 +49,9 @@ CaseSweep caseSweep(const SpineCase& c, const CaseOutcome& outcome,
 std::string sweepToCsv(const SpineCase& c, const CaseOutcome& outcome,
                        const std::vector<std::string>& levels = {});
 
+/// "static", "dynamic implicit (HHT-alpha / Newmark)", "dynamic explicit (...)".
+const char* caseAnalysisName(CaseAnalysis analysis);
+
 /// "converged", "not converged", "diverged", "singular tangent", "cancelled".
 const char* feStatusName(FeStatus status);
 
@@ -83,8 +68,8 @@ CaseOutputPaths caseOutputPaths(const SpineCase& c, const std::filesystem::path&
 bool writeCaseResults(const SpineCase& c, const CaseOutcome& outcome, const CaseOutputPaths& paths,
                       std::ostream& err);
 
-/// Prints the solve summary and the per-vertebra table of the final frame with the reactions
-/// (what `spinelab-cli solve` and `run` print).
-void printCaseSummary(const SpineCase& c, const CaseOutcome& outcome, std::ostream& out);
+/// Writes `text` to `path` atomically (temporary file, then rename; the directory is created).
+/// Returns false after printing "cannot write FILE..." to `err`.
+bool writeCaseFile(const std::filesystem::path& path, const std::string& text, std::ostream& err);
 
 } // namespace spine::engine

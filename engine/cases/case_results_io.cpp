@@ -1,6 +1,6 @@
-#include "engine/fe/case_runner.h"
+#include "engine/cases/case_results_io.h"
 
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_validation.h"
 #include "engine/fe/so3.h"
 
 #include <nlohmann/json.hpp>
@@ -35,23 +35,16 @@ Json mat(const Matrix3d& m) {
     return rows;
 }
 
-const char* analysisName(CaseAnalysis a) {
-    switch (a) {
-    case CaseAnalysis::Static:
-        return "static";
-    case CaseAnalysis::Implicit:
-        return "dynamic implicit (HHT-alpha / Newmark)";
-    case CaseAnalysis::Explicit:
-        return "dynamic explicit (central-difference Newmark, lumped mass)";
-    }
-    return "";
+Json endJson(const FeModel& model, const FeEnd& e) {
+    const auto n = static_cast<std::size_t>(e.node);
+    return Json{{"node", e.node},
+                {"offset", vec(e.offset)},
+                {"point", vec(model.X0[n] + model.R0[n] * e.offset)}};
 }
 
-const char* statusName(FeStatus s) {
-    return feStatusName(s);
-}
+} // namespace
 
-bool writeFile(const std::filesystem::path& p, const std::string& text, std::ostream& err) {
+bool writeCaseFile(const std::filesystem::path& p, const std::string& text, std::ostream& err) {
     std::error_code ec;
     if (p.has_parent_path()) {
         std::filesystem::create_directories(p.parent_path(), ec);
@@ -72,14 +65,17 @@ bool writeFile(const std::filesystem::path& p, const std::string& text, std::ost
     return true;
 }
 
-Json endJson(const FeModel& model, const FeEnd& e) {
-    const auto n = static_cast<std::size_t>(e.node);
-    return Json{{"node", e.node},
-                {"offset", vec(e.offset)},
-                {"point", vec(model.X0[n] + model.R0[n] * e.offset)}};
+const char* caseAnalysisName(CaseAnalysis a) {
+    switch (a) {
+    case CaseAnalysis::Static:
+        return "static";
+    case CaseAnalysis::Implicit:
+        return "dynamic implicit (HHT-alpha / Newmark)";
+    case CaseAnalysis::Explicit:
+        return "dynamic explicit (central-difference Newmark, lumped mass)";
+    }
+    return "";
 }
-
-} // namespace
 
 const char* feStatusName(FeStatus s) {
     switch (s) {
@@ -264,8 +260,8 @@ std::string resultsToJson(const SpineCase& c, const CaseOutcome& o) {
     j["format"] = "spinelab-results";
     j["version"] = 1;
     j["case"] = c.name;
-    j["analysis"] = analysisName(c.analysis);
-    j["status"] = statusName(o.report.status);
+    j["analysis"] = caseAnalysisName(c.analysis);
+    j["status"] = feStatusName(o.report.status);
     j["message"] = o.report.message;
     j["iterations"] = o.report.iterations;
     if (c.analysis != CaseAnalysis::Static) {
@@ -416,118 +412,11 @@ std::string sweepToCsv(const SpineCase& c, const CaseOutcome& o,
 
 bool writeCaseResults(const SpineCase& c, const CaseOutcome& o, const CaseOutputPaths& p,
                       std::ostream& err) {
-    return writeFile(p.csv, resultsToCsv(o), err) && writeFile(p.json, resultsToJson(c, o), err) &&
-           writeFile(p.discs, discsToCsv(o), err) &&
-           writeFile(p.reactions, reactionsToCsv(o), err) &&
-           writeFile(p.sweep, sweepToCsv(c, o), err);
-}
-
-void printCaseSummary(const SpineCase& c, const CaseOutcome& o, std::ostream& out) {
-    out << "Case " << (c.name.empty() ? c.origin : c.name) << ": " << analysisName(c.analysis)
-        << ", " << o.spine.spec.nodes.size() << " nodes, "
-        << o.spine.spec.beams.size() + o.spine.spec.trusses.size() << " elements; "
-        << statusName(o.report.status) << " (" << o.report.iterations << " Newton iterations)\n";
-    if (o.frames.empty()) {
-        return;
-    }
-    const CaseFrame& f = o.frames.back();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "Final frame: step %d, t = %.4g s, load scale %.4g\n", f.step,
-                  f.time, f.loadScale);
-    out << buf;
-    std::snprintf(buf, sizeof buf, "%-8s %9s %9s %9s %9s %9s %9s\n", "level", "ux(mm)", "uy(mm)",
-                  "uz(mm)", "rx(deg)", "ry(deg)", "rz(deg)");
-    out << buf;
-    for (const VertebraResult& v : f.results.vertebrae) {
-        const Vector3d t = kToMm * v.translation;
-        const Vector3d r = kToDeg * v.rotation;
-        std::snprintf(buf, sizeof buf, "%-8s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", v.name.c_str(),
-                      t.x(), t.y(), t.z(), r.x(), r.y(), r.z());
-        out << buf;
-    }
-    for (const ReactionResult& r : f.results.reactions) {
-        std::snprintf(buf, sizeof buf,
-                      "Reaction at %s: F = (%.3f, %.3f, %.3f) N, M = (%.4f, %.4f, %.4f) N m\n",
-                      r.node.c_str(), r.force.x(), r.force.y(), r.force.z(), r.moment.x(),
-                      r.moment.y(), r.moment.z());
-        out << buf;
-    }
-}
-
-int runSolveCommand(const std::filesystem::path& casePath, std::ostream& out, std::ostream& err,
-                    const std::filesystem::path& output) {
-    SpineCase c;
-    CaseOutcome o;
-    try {
-        c = loadSpineCase(casePath);
-        // Problems are shown as what is wrong (vertebra, DOF), not as a solver failure.
-        const std::vector<CaseProblem> problems = validateCase(c);
-        std::istringstream lines(formatProblems(problems));
-        for (std::string line; std::getline(lines, line);) {
-            err << c.origin << ": " << line << '\n';
-        }
-        if (hasErrors(problems)) {
-            err << c.origin << ": not solved: the case has errors (above)\n";
-            return kCaseExitBadCase;
-        }
-        o = solveSpineCase(c);
-    } catch (const CaseFileError& e) {
-        err << e.what() << '\n';
-        return kCaseExitBadCase;
-    } catch (const std::exception& e) {
-        err << casePath.string() << ": " << e.what() << '\n';
-        return kCaseExitFailure;
-    }
-    const CaseOutputPaths paths = caseOutputPaths(c, output);
-    const bool written = writeCaseResults(c, o, paths, err);
-    printCaseSummary(c, o, out);
-    if (written) {
-        out << "Wrote " << paths.csv.string() << " and " << paths.json.string() << " (and "
-            << paths.discs.filename().string() << ", " << paths.reactions.filename().string()
-            << ", " << paths.sweep.filename().string() << ")\n";
-    }
-    if (!o.report.ok()) {
-        err << casePath.string() << ": solve failed: " << o.report.message << '\n';
-        return kCaseExitFailure;
-    }
-    return written ? kCaseExitOk : kCaseExitFailure;
-}
-
-int runExportModelCommand(const std::filesystem::path& casePath, std::ostream& out,
-                          std::ostream& err, const std::filesystem::path& output) {
-    SpineCase c;
-    SpineFeModel spine;
-    std::shared_ptr<const FeModel> model;
-    try {
-        c = loadSpineCase(casePath);
-        spine = buildCaseModel(c);
-        try {
-            model = FeModel::compile(spine.spec);
-        } catch (const FeModelError& e) {
-            throw CaseFileError(casePath.filename().string() +
-                                ": boundary_conditions: " + e.what());
-        }
-    } catch (const CaseFileError& e) {
-        err << e.what() << '\n';
-        return kCaseExitBadCase;
-    } catch (const std::exception& e) {
-        err << casePath.string() << ": " << e.what() << '\n';
-        return kCaseExitFailure;
-    }
-    const std::string text = modelToJson(spine, *model, &c);
-    if (output == "-") {
-        out << text << '\n';
-        return kCaseExitOk;
-    }
-    const std::filesystem::path p =
-        output.empty() ? std::filesystem::path(c.outputBasename + "_model.json") : output;
-    if (!writeFile(p, text, err)) {
-        return kCaseExitFailure;
-    }
-    out << "Wrote " << p.string() << ": " << model->nodeCount() << " nodes, " << model->beams.size()
-        << " beams, " << model->trusses.size() << " trusses, " << model->freeDofCount()
-        << " free DOFs\n";
-    return kCaseExitOk;
+    return writeCaseFile(p.csv, resultsToCsv(o), err) &&
+           writeCaseFile(p.json, resultsToJson(c, o), err) &&
+           writeCaseFile(p.discs, discsToCsv(o), err) &&
+           writeCaseFile(p.reactions, reactionsToCsv(o), err) &&
+           writeCaseFile(p.sweep, sweepToCsv(c, o), err);
 }
 
 } // namespace spine::engine

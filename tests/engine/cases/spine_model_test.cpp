@@ -3,11 +3,11 @@
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/cases/spine_fe_model.h"
+#include "engine/cases/spine_fe_results.h"
 #include "engine/fe/fe_model.h"
 #include "engine/fe/fe_static_solver.h"
 #include "engine/fe/so3.h"
-#include "engine/fe/spine_fe_model.h"
-#include "engine/fe/spine_fe_results.h"
 
 #include <gtest/gtest.h>
 

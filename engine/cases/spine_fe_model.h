@@ -7,8 +7,8 @@
 #pragma once
 
 #include "engine/anatomy/spine_anatomy.h"
+#include "engine/cases/spine_fe_parameters.h"
 #include "engine/fe/fe_model_spec.h"
-#include "engine/fe/spine_fe_parameters.h"
 
 #include <string>
 #include <vector>

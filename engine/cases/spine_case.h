@@ -5,9 +5,9 @@
 #pragma once
 
 #include "engine/anatomy/spine_spec.h"
+#include "engine/cases/spine_fe_model.h"
+#include "engine/cases/spine_fe_results.h"
 #include "engine/fe/fe_solve_report.h"
-#include "engine/fe/spine_fe_model.h"
-#include "engine/fe/spine_fe_results.h"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
-#include "engine/fe/case_validation.h"
+#include "engine/cases/case_validation.h"
 
 #include "engine/anatomy/spine_builder.h"
+#include "engine/cases/spine_fe_parameters.h"
 #include "engine/fe/fe_model.h"
-#include "engine/fe/spine_fe_parameters.h"
 
 #include <Eigen/SVD>
 

@@ -1,10 +1,10 @@
 // Consistency of the assembled spine tangent and of its factorisation.
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/cases/spine_fe_model.h"
 #include "engine/fe/fe_assembler.h"
 #include "engine/fe/fe_configuration.h"
 #include "engine/fe/fe_model.h"
-#include "engine/fe/spine_fe_model.h"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>

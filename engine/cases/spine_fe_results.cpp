@@ -1,4 +1,4 @@
-#include "engine/fe/spine_fe_results.h"
+#include "engine/cases/spine_fe_results.h"
 
 #include "engine/fe/beam_element.h"
 #include "engine/fe/fe_assembler.h"

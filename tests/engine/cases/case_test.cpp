@@ -2,10 +2,10 @@
 // refused naming the field, the follower load is self-equilibrated, and the exported model JSON
 // reproduces the solution when rebuilt from the file alone.
 #include "engine/anatomy/template_data.h"
-#include "engine/fe/case_runner.h"
+#include "engine/cases/case_results_io.h"
+#include "engine/cases/spine_case.h"
 #include "engine/fe/fe_model.h"
 #include "engine/fe/fe_static_solver.h"
-#include "engine/fe/spine_case.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-#include "engine/fe/spine_fe_parameters.h"
+#include "engine/cases/spine_fe_parameters.h"
 
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/template_data.h"

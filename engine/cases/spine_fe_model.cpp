@@ -1,4 +1,4 @@
-#include "engine/fe/spine_fe_model.h"
+#include "engine/cases/spine_fe_model.h"
 
 #include "engine/fe/fe_model.h"
 

@@ -291,14 +291,17 @@ bool BoundaryConditionModel::setData(const QModelIndex& index, const QVariant& v
             return false;
         }
         const bool rotation = d >= 3;
-        if (rotation && std::abs(v) > 90) {
+        // The engine's rules (engine/cases/case_rules.h), worded here in the interface's language.
+        m_lastViolation = rotation ? engine::checkPrescribedRotation(v * kDeg)
+                                   : engine::checkPrescribedDisplacement(v * kMm);
+        if (m_lastViolation && m_lastViolation->rule == engine::CaseRule::RotationBeyondModel) {
             emit editRefused(tr("%1: a prescribed rotation of %2° is beyond what the beam model "
                                 "represents (at most 90°).")
                                  .arg(where)
                                  .arg(v));
             return false;
         }
-        if (!rotation && std::abs(v) > 200) {
+        if (m_lastViolation && m_lastViolation->rule == engine::CaseRule::DisplacementBeyondSpine) {
             emit editRefused(
                 tr("%1: a prescribed displacement of %2 mm is larger than the spine itself "
                    "allows (at most 200 mm).")
@@ -556,17 +559,23 @@ bool LoadTableModel::setData(const QModelIndex& index, const QVariant& value, in
                 emit editRefused(tr("%1: \"%2\" is not a number.").arg(what, s));
                 return false;
             }
-            if (std::abs(v2) > 1e5) {
+            // The engine's rules (engine/cases/case_rules.h), worded here in the interface's
+            // language.
+            const bool followerLoad = l.kind == engine::CaseLoad::Kind::FollowerLoad;
+            m_lastViolation =
+                followerLoad ? engine::checkFollowerForce(v2) : engine::checkLoadComponent(v2);
+            if (m_lastViolation &&
+                m_lastViolation->rule == engine::CaseRule::LoadBeyondPhysiology) {
                 emit editRefused(tr("%1: %2 is far beyond any physiological load (at most "
                                     "100 000 N or N m).")
                                      .arg(what)
                                      .arg(v2));
                 return false;
             }
-            if (l.kind == engine::CaseLoad::Kind::FollowerLoad) {
+            if (followerLoad) {
                 if (index.column() != X)
                     return false;
-                if (v2 <= 0) {
+                if (m_lastViolation) {
                     emit editRefused(
                         tr("%1: a follower load is a compression: give a positive force (N).")
                             .arg(what));

@@ -4,6 +4,7 @@
 // the engine runs before a solve. Every change is one undoable edit through CaseEditor.
 #pragma once
 
+#include "engine/cases/case_rules.h"
 #include "engine/cases/case_validation.h"
 #include "engine/cases/spine_case.h"
 #include "engine/project/project.h"
@@ -14,6 +15,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 class QCheckBox;
@@ -67,6 +69,11 @@ public:
     engine::CaseConstraint rowConstraint(int row) const;
     int rowOfLevel(const QString& level) const;
 
+    /// The engine rule the last refused value broke (none if the last edit broke no rule).
+    const std::optional<engine::CaseRuleViolation>& lastRuleViolation() const {
+        return m_lastViolation;
+    }
+
 signals:
     void editRefused(const QString& message);
 
@@ -75,6 +82,7 @@ private:
                 const QString& mergeKey);
 
     CaseEditor* m_editor;
+    std::optional<engine::CaseRuleViolation> m_lastViolation;
     QStringList m_levels;
     std::vector<engine::CaseConstraint> m_rows;
 };
@@ -102,11 +110,17 @@ public:
     static QString typeName(engine::CaseLoad::Kind kind);
     static QString pointName(char point);
 
+    /// The engine rule the last refused value broke (none if the last edit broke no rule).
+    const std::optional<engine::CaseRuleViolation>& lastRuleViolation() const {
+        return m_lastViolation;
+    }
+
 signals:
     void editRefused(const QString& message);
 
 private:
     CaseEditor* m_editor;
+    std::optional<engine::CaseRuleViolation> m_lastViolation;
     std::vector<engine::CaseLoad> m_loads;
     QStringList m_levels;
 };

@@ -1,7 +1,5 @@
 #include "widgets/dimension_table_model.h"
 
-#include "engine/anatomy/subject_scaling.h"
-#include "engine/anatomy/template_data.h"
 #include "widgets/properties_panel.h"
 #include "widgets/units.h"
 
@@ -38,18 +36,6 @@ QString number(double v) {
     return QLocale().toString(v, 'f', 1);
 }
 
-/// The default template, read once (nothing if its data files cannot be read).
-const std::optional<engine::SpineSpec>& defaultTemplate() {
-    static const std::optional<engine::SpineSpec> spec = []() -> std::optional<engine::SpineSpec> {
-        try {
-            return engine::defaultSpineSpec();
-        } catch (const std::exception&) {
-            return std::nullopt;
-        }
-    }();
-    return spec;
-}
-
 bool sameSubject(const engine::SubjectSpec& a, const engine::SubjectSpec& b) {
     return a.height == b.height && a.mass == b.mass && a.sex == b.sex;
 }
@@ -67,19 +53,7 @@ void DimensionTableModel::updateReference() {
         m_reference.levels.size() == spec.levels.size())
         return;
     m_referenceSubject = spec.subject;
-    m_reference = spec;
-    const auto& base = defaultTemplate();
-    if (!base)
-        return;
-    try {
-        // The published normal values, scaled to this subject's size.
-        m_reference = engine::scaleToSubject(
-            *base, spec.subject, engine::loadSegmentMassFractions(engine::defaultDataDirectory()));
-    } catch (const std::exception&) {
-        m_reference = *base;
-    }
-    if (m_reference.levels.size() != spec.levels.size())
-        m_reference = spec;
+    m_reference = engine::normalReference(spec);
 }
 
 void DimensionTableModel::refresh() {
@@ -163,13 +137,11 @@ std::optional<double> DimensionTableModel::templateValue(int row, int column) co
 }
 
 std::optional<std::pair<double, double>> DimensionTableModel::range(int row, int column) const {
-    const auto t = templateValue(row, column);
-    if (!t)
+    const auto r = engine::normalRange(m_reference, static_cast<std::size_t>(levelOfRow(row)),
+                                       params()[static_cast<std::size_t>(column)]);
+    if (!r)
         return std::nullopt;
-    double half = kRangeShare * std::abs(*t);
-    if (isAngle(column))
-        half = std::max(half, kMinAngleHalfRangeDeg);
-    return std::make_pair(*t - half, *t + half);
+    return std::make_pair(toDisplay(column, r->low), toDisplay(column, r->high));
 }
 
 QString DimensionTableModel::describe(int row, int column) const {
@@ -282,31 +254,43 @@ bool DimensionTableModel::setData(const QModelIndex& index, const QVariant& valu
         if (!ok)
             shown = QLocale::c().toDouble(text, &ok);
     }
+    m_lastViolation.reset();
     if (!ok || !std::isfinite(shown))
         return refuse(tr("%1: \"%2\" is not a number. Enter the value in %3.")
                           .arg(where, value.toString(), unit));
-    if (!isAngle(column) && shown <= 0)
-        return refuse(tr("%1: %2 %3 is impossible: a length must be positive.")
-                          .arg(where, number(shown), unit));
-    const auto r = range(row, column);
-    if (shown < r->first - 1e-9 || shown > r->second + 1e-9)
-        return refuse(tr("%1: %2 %3 is outside the normal range %4–%5 %3 (template ±30 "
-                         "%). The value was not changed.")
-                          .arg(where, number(shown), unit, number(r->first), number(r->second)));
 
     const int specLevel = levelOfRow(row);
     engine::SpineSpec spec = m_editor->spec();
     engine::LevelSpec& level = spec.levels[static_cast<std::size_t>(specLevel)];
     const auto& p = params()[static_cast<std::size_t>(column)];
-    if (std::abs(level.dims.*(p.member) - fromDisplay(column, shown)) < 1e-12)
+    const double si = fromDisplay(column, shown);
+    if (std::abs(level.dims.*(p.member) - si) < 1e-12)
         return true;
-    level.dims.*(p.member) = fromDisplay(column, shown);
-    if (level.region != engine::Region::Sacrum &&
-        level.dims.canalWidth >= level.dims.transverseProcessSpan)
-        return refuse(tr("%1: the spinal canal (%2 mm) must be narrower than the transverse "
-                         "process span (%3 mm). The value was not changed.")
-                          .arg(where, number(toMm(level.dims.canalWidth)),
-                               number(toMm(level.dims.transverseProcessSpan))));
+    // The engine's rules (engine/anatomy/anatomy_rules.h), worded here in the interface's language.
+    m_lastViolation =
+        engine::checkDimensionValue(m_reference, spec, static_cast<std::size_t>(specLevel), p, si);
+    if (m_lastViolation) {
+        const engine::DimensionViolation& v = *m_lastViolation;
+        switch (v.rule) {
+        case engine::DimensionRule::NotANumber:
+            return refuse(tr("%1: \"%2\" is not a number. Enter the value in %3.")
+                              .arg(where, value.toString(), unit));
+        case engine::DimensionRule::NotPositive:
+            return refuse(tr("%1: %2 %3 is impossible: a length must be positive.")
+                              .arg(where, number(shown), unit));
+        case engine::DimensionRule::OutsideNormalRange:
+            return refuse(tr("%1: %2 %3 is outside the normal range %4–%5 %3 (template ±30 "
+                             "%). The value was not changed.")
+                              .arg(where, number(shown), unit,
+                                   number(toDisplay(column, v.range.low)),
+                                   number(toDisplay(column, v.range.high))));
+        case engine::DimensionRule::CanalNotNarrowerThanSpan:
+            return refuse(tr("%1: the spinal canal (%2 mm) must be narrower than the transverse "
+                             "process span (%3 mm). The value was not changed.")
+                              .arg(where, number(toMm(v.value)), number(toMm(v.other))));
+        }
+    }
+    level.dims.*(p.member) = si;
 
     QString error;
     const QString text = tr("Set %1 to %2 %3").arg(where, number(shown), unit);

@@ -2,6 +2,7 @@
 // degrees, editable cell by cell through a SpecEditor (so every edit is undoable).
 #pragma once
 
+#include "engine/anatomy/anatomy_rules.h"
 #include "engine/anatomy/spine_spec.h"
 #include "widgets/spec_editor.h"
 
@@ -16,15 +17,12 @@ namespace spine::widgets {
 /// Rows: the levels with per-vertebra dimensions (C1..L5, and the sacrum's S1 endplate); columns:
 /// the dimension parameters. Each cell shows the value (mm or degrees); its tool tip shows the
 /// template (published normal) value and the accepted range. Values outside that range, negative
-/// or non-numeric values and impossible combinations are refused: valueRefused() says why and the
-/// cell keeps its value.
+/// or non-numeric values and impossible combinations are refused by the engine's rules
+/// (engine/anatomy/anatomy_rules.h, the same that `spinelab-cli customise` applies):
+/// valueRefused() says why in the interface's language and the cell keeps its value.
 class DimensionTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    /// Half-width of the accepted range, as a share of the template value.
-    static constexpr double kRangeShare = 0.30;
-    /// Minimum half-width of the accepted range of an angle (degrees), for angles near zero.
-    static constexpr double kMinAngleHalfRangeDeg = 5.0;
     static constexpr int kTemplateRole = Qt::UserRole + 1; ///< template value (mm / deg)
     static constexpr int kRangeLowRole = Qt::UserRole + 2;
     static constexpr int kRangeHighRole = Qt::UserRole + 3;
@@ -54,6 +52,11 @@ public:
     /// Accepted range (display units) of a cell; nothing if the cell is not editable.
     std::optional<std::pair<double, double>> range(int row, int column) const;
 
+    /// The engine rule the last refused value broke (none if the last edit broke no rule).
+    const std::optional<engine::DimensionViolation>& lastViolation() const {
+        return m_lastViolation;
+    }
+
     /// One line describing a cell: level, dimension, value, template value and range.
     QString describe(int row, int column) const;
 
@@ -72,8 +75,9 @@ private:
     bool refuse(const QString& message);
 
     SpecEditor* m_editor;
-    std::vector<int> m_levels; ///< spec level index of each row
-    engine::SpineSpec m_reference;
+    std::vector<int> m_levels;     ///< spec level index of each row
+    engine::SpineSpec m_reference; ///< engine::normalReference of the spec
+    std::optional<engine::DimensionViolation> m_lastViolation;
     std::optional<engine::SubjectSpec> m_referenceSubject;
 };
 

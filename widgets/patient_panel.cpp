@@ -1,5 +1,6 @@
 #include "widgets/patient_panel.h"
 
+#include "engine/anatomy/anatomy_rules.h"
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/subject_scaling.h"
 #include "engine/anatomy/template_data.h"
@@ -217,12 +218,13 @@ PatientPanel::PatientPanel(SpecEditor* editor, QWidget* parent)
     auto* sg = new QGridLayout(subject);
     m_height = new QDoubleSpinBox(subject);
     m_height->setObjectName(QStringLiteral("heightSpin"));
-    m_height->setRange(50.0, 250.0);
+    // The sizes the engine can scale the template to (engine/anatomy/anatomy_rules.h).
+    m_height->setRange(engine::kMinSubjectHeight * 100.0, engine::kMaxSubjectHeight * 100.0);
     m_height->setDecimals(1);
     m_height->setSuffix(tr(" cm"));
     m_mass = new QDoubleSpinBox(subject);
     m_mass->setObjectName(QStringLiteral("massSpin"));
-    m_mass->setRange(10.0, 300.0);
+    m_mass->setRange(engine::kMinSubjectMass, engine::kMaxSubjectMass);
     m_mass->setDecimals(1);
     m_mass->setSuffix(tr(" kg"));
     m_sex = new QComboBox(subject);

@@ -1,5 +1,6 @@
 #include "app/cli/customise_command.h"
 
+#include "engine/anatomy/anatomy_rules.h"
 #include "engine/anatomy/measures.h"
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/spine_builder.h"
@@ -197,7 +198,18 @@ int runCustomise(std::span<const std::string> args, CliIo io) {
             spec.sagittal.pelvicTilt = *tilt * kDeg;
         if (!curves.empty())
             spec.coronalCurves = curves;
+        // The rules the workstation's dimension table applies (engine/anatomy/anatomy_rules.h).
+        const std::vector<engine::DimensionViolation> abnormal = engine::checkDimensions(spec);
+        if (!abnormal.empty()) {
+            for (const engine::DimensionViolation& v : abnormal)
+                io.err << "spinelab-cli customise: " << v.message() << '\n';
+            io.err << "spinelab-cli customise: " << abnormal.size()
+                   << " dimension(s) of the spine break the rules above; nothing was written.\n";
+            return kExitFailure;
+        }
         const engine::SpineAnatomy spine = engine::buildSpine(spec); // refuses impossible specs
+        // What is written must read back: the spine file reader applies its own checks.
+        engine::specFromJson(engine::specToJson(spec), engine::defaultSpineSpec(), output);
         engine::saveSpecJson(output, spec);
         const engine::SagittalMeasures m = engine::measureSagittal(spine);
         io.out << "Wrote " << output << ": " << spec.subject.height << " m, " << spec.subject.mass

@@ -1,4 +1,5 @@
 add_library(spine_anatomy STATIC
+    anatomy_rules.cpp
     csv_table.cpp
     level.cpp
     measures.cpp

@@ -1,5 +1,6 @@
 #include "engine/anatomy/spec_json.h"
 
+#include "engine/anatomy/anatomy_rules.h"
 #include "engine/anatomy/template_data.h"
 
 #include <nlohmann/json.hpp>
@@ -234,10 +235,10 @@ SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std
             else
                 r.fail("subject.sex", "must be \"male\" or \"female\"");
         }
-        if (!(spec.subject.height > 0.5 && spec.subject.height < 2.5))
-            r.fail("subject.height_m", "must lie between 0.5 and 2.5 m");
-        if (!(spec.subject.mass > 10 && spec.subject.mass < 300))
-            r.fail("subject.mass_kg", "must lie between 10 and 300 kg");
+        if (const auto p = subjectHeightProblem(spec.subject.height))
+            r.fail("subject.height_m", *p);
+        if (const auto p = subjectMassProblem(spec.subject.mass))
+            r.fail("subject.mass_kg", *p);
     }
     if (j.contains("sagittal_deg")) {
         const json& s = r.object(j["sagittal_deg"], "sagittal_deg");

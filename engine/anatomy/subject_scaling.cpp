@@ -1,5 +1,6 @@
 #include "engine/anatomy/subject_scaling.h"
 
+#include "engine/anatomy/anatomy_rules.h"
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/spine_builder.h"
 
@@ -42,10 +43,8 @@ std::string segmentGroupOf(const std::string& levelName) {
 
 SpineSpec scaleToSubject(const SpineSpec& reference, const SubjectSpec& subject,
                          const SegmentMassFractions& fractions) {
-    if (!(subject.height >= 0.5 && subject.height <= 2.5))
-        throw SpecError("subject height must lie between 0.5 and 2.5 m");
-    if (!(subject.mass >= 10 && subject.mass <= 300))
-        throw SpecError("subject mass must lie between 10 and 300 kg");
+    if (const auto problem = subjectProblem(subject))
+        throw SpecError(*problem);
     const SubjectSpec& from = reference.subject;
     const double s = subject.height / from.height;
     const auto& fromFractions = from.sex == Sex::Male ? fractions.male : fractions.female;

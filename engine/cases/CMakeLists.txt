@@ -3,6 +3,7 @@
 # their files. Builds on engine/anatomy and engine/fe.
 add_library(spine_cases STATIC
     case_results_io.cpp
+    case_rules.cpp
     case_validation.cpp
     spine_case.cpp
     spine_fe_model.cpp

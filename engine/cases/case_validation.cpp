@@ -1,6 +1,7 @@
 #include "engine/cases/case_validation.h"
 
 #include "engine/anatomy/spine_builder.h"
+#include "engine/cases/case_rules.h"
 #include "engine/cases/spine_fe_parameters.h"
 #include "engine/fe/fe_model.h"
 
@@ -329,6 +330,12 @@ std::vector<CaseProblem> validateCase(const SpineCase& c) {
                         std::string("the prescribed ") + caseDofName(q) + " is not a number");
                 continue;
             }
+            if (const auto bad =
+                    q < 3 ? checkPrescribedDisplacement(v) : checkPrescribedRotation(v)) {
+                out.add(Severity::Error, k.level, q, k.field + ".values",
+                        std::string(caseDofName(q)) + " of " + k.level + ": " + bad->message());
+                continue;
+            }
             prescribedValue = prescribedValue || v != 0;
             if (q >= 3 && v != 0 && !allRot) {
                 int missing = 3;
@@ -372,8 +379,10 @@ std::vector<CaseProblem> validateCase(const SpineCase& c) {
             if (!std::isfinite(l.magnitude)) {
                 out.add(Severity::Error, l.from, -1, l.field + ".force_N",
                         "the follower-load force is not a number");
+            } else if (const auto bad = checkFollowerForce(l.magnitude)) {
+                out.add(Severity::Error, l.from, -1, l.field + ".force_N", bad->message());
             } else {
-                loaded = loaded || l.magnitude > 0;
+                loaded = true;
             }
             if (a && b && !(m.bodyIndex(l.from) < m.bodyIndex(l.to))) {
                 out.add(Severity::Error, l.to, -1, l.field + ".to",
@@ -386,6 +395,18 @@ std::vector<CaseProblem> validateCase(const SpineCase& c) {
         if (!finite(l.vector) || !finite(l.offset)) {
             out.add(Severity::Error, l.level, -1, l.field,
                     std::string("the ") + what + " is not a number");
+            continue;
+        }
+        bool beyond = false;
+        for (int k = 0; k < 3; ++k) {
+            if (const auto bad = checkLoadComponent(l.vector(k))) {
+                out.add(Severity::Error, l.level, -1,
+                        l.field + (l.kind == CaseLoad::Kind::Force ? ".force_N" : ".moment_Nm"),
+                        std::string("the ") + what + ": " + "XYZ"[k] + " = " + bad->message());
+                beyond = true;
+            }
+        }
+        if (beyond) {
             continue;
         }
         loaded = loaded || l.vector != Vector3d::Zero();

@@ -3,6 +3,7 @@
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/cases/case_rules.h"
 #include "engine/fe/fe_explicit_integrator.h"
 #include "engine/fe/fe_implicit_integrator.h"
 #include "engine/fe/fe_model.h"
@@ -471,13 +472,13 @@ void parseLoads(const Reader& r, const Json& j, SpineCase& c) {
             }
             d.from = r.string(l["from"], f + ".from");
             d.to = r.string(l["to"], f + ".to");
-            if (r.lenient()) {
-                d.magnitude = r.number(l["force_N"], f + ".force_N");
-                if (d.magnitude < 0) {
-                    r.fail(f + ".force_N", "must be >= 0 (the compression)");
+            d.magnitude = r.number(l["force_N"], f + ".force_N");
+            // A project keeps an unfinished case (validateCase reports it); a case file must be
+            // solvable.
+            if (!r.lenient()) {
+                if (const auto bad = checkFollowerForce(d.magnitude)) {
+                    r.fail(f + ".force_N", bad->message());
                 }
-            } else {
-                d.magnitude = r.positive(l["force_N"], f + ".force_N");
             }
             c.loads.push_back(d);
             continue;

@@ -48,7 +48,7 @@ spinelab_add_gui_tests(spinelab_gui_tests "" 240
     standardViewCameras mouseRotatesPansAndZooms screenshotWritesPng
     settingsRestoreLayoutAndToggles openGlCheckExplainsOffscreen)
 
-# Patient template customisation (issue 3): document, undo, dimension table, patient panel, files.
+# Patient template customisation: document, undo, dimension table, patient panel, files.
 add_executable(spinelab_customisation_tests test_customisation_gui.cpp)
 set_target_properties(spinelab_customisation_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(spinelab_customisation_tests PRIVATE spinelab_gui_test_window)
@@ -124,3 +124,12 @@ set_tests_properties(
     gui.spinelab_missing_project_fails gui.spinelab_bad_project_fails
     gui.spinelab_screenshot_whole_window
     PROPERTIES RESOURCE_LOCK xvfb LABELS gui TIMEOUT 240)
+
+# One home for each rule: the workstation's tables and spinelab-cli refuse the same values alike.
+add_executable(spinelab_rules_tests test_rules_gui.cpp)
+set_target_properties(spinelab_rules_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(spinelab_rules_tests PRIVATE spinelab_gui_test_window spine::cli)
+spinelab_target_defaults(spinelab_rules_tests)
+spinelab_add_gui_tests(spinelab_rules_tests rules 240
+    loadValuesAreJudgedAlikeByTableAndCli prescribedValuesAreJudgedAlikeByTableAndCli
+    dimensionsAreJudgedAlikeByTableAndCustomise)

@@ -1,4 +1,5 @@
 add_executable(test_anatomy
+    test_anatomy_rules.cpp
     test_coronal_curves.cpp
     test_csv_table.cpp
     test_spec_json.cpp

@@ -2,6 +2,7 @@
 # discretisation, the block solver on the spine), the shipped load cases and the results files.
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(spine_cases_tests
+    case_rules_test.cpp
     case_test.cpp
     model_test.cpp
     spine_model_test.cpp

@@ -1,4 +1,5 @@
-// A QOpenGLWidget hosting a VTK render window (Debian's VTK Qt module is Qt5-only; see DESIGN.md).
+// A QOpenGLWidget hosting a VTK render window (Debian's VTK Qt module is Qt5-only; see
+// docs/architecture.md, Toolchain facts).
 #pragma once
 
 #include <QOpenGLWidget>

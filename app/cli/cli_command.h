@@ -1,4 +1,4 @@
-// spinelab-cli subcommands: a dispatch table that later issues extend (solve, export-model, ...).
+// spinelab-cli subcommands: a dispatch table (info, measure, customise, solve, export-model, ...).
 #pragma once
 
 #include <iosfwd>

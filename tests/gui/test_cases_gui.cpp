@@ -1,4 +1,4 @@
-// Load cases in the workstation (issue 4): projects, the case panel (presets, boundary-condition
+// Load cases in the workstation: projects, the case panel (presets, boundary-condition
 // table, loads typed in), checks before solving, solving on a worker thread, undo/redo, save and
 // reopen, older and broken files, autosave and recovery. Under Xvfb.
 #include "app/autosave.h"

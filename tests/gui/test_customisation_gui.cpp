@@ -1,4 +1,4 @@
-// GUI tests of patient template customisation (issue 3) under Xvfb: the document and its undo
+// GUI tests of patient template customisation under Xvfb: the document and its undo
 // stack, the dimension table, the patient panel, saving and opening spine files, quitting.
 #include "app/main_window.h"
 #include "app/spine_document.h"

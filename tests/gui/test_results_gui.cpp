@@ -1,4 +1,4 @@
-// GUI tests of the results view and panel (issue 4) under Xvfb: deformed spine poses, ghost,
+// GUI tests of the results view and panel under Xvfb: deformed spine poses, ghost,
 // colour by displacement, constraint and load glyphs and dragging a force arrow in SpineView;
 // tables, plots and exports of ResultsPanel against a real solve of the chapter's 40 N T1 case.
 #include "engine/anatomy/spine_builder.h"

@@ -1,4 +1,4 @@
-// A scanned vertebra drawn in place of its template mesh (issue 3): imported through the dialog,
+// A scanned vertebra drawn in place of its template mesh: imported through the dialog,
 // one undoable edit, saved with the project as a file reference and drawn again when the project
 // is opened; a moved or changed file is reported, the template drawn and the reference kept.
 #include "app/main_window.h"

@@ -77,7 +77,8 @@ TEST(Similarity, ComposesAndInverts) {
     EXPECT_LT((r.linear() - b.rotation).norm(), 1e-15);
 }
 
-// The criterion: from a 10 mm / 10 degree misalignment to < 0.2 mm RMS, < 0.5 degree.
+// The registration's criterion: from a 10 mm / 10 degree misalignment to < 0.2 mm RMS, < 0.5
+// degree.
 class IcpFromMisalignment : public ::testing::TestWithParam<IcpMetric> {};
 
 TEST_P(IcpFromMisalignment, ConvergesOnANoiselessCopy) {

@@ -1,5 +1,6 @@
 add_library(spine_anatomy STATIC
     anatomy_rules.cpp
+    file_fingerprint.cpp
     csv_table.cpp
     level.cpp
     measures.cpp

@@ -280,13 +280,15 @@ bool finite(const Vector3d& v) {
 
 } // namespace
 
-std::vector<CaseProblem> validateCase(const SpineCase& c) {
+std::vector<CaseProblem> validateCase(const SpineCase& c, const SpineAnatomy* anatomy) {
     Collector out;
     SpineFeModel m;
     try {
         SpineFeOptions o = c.model;
         o.elementsPerDisc = 1; // bodies and landmarks do not depend on the disc subdivision
-        m = buildSpineFeModel(buildSpine(c.spine), SpineFeParameters::loadDefault(), o);
+        const SpineFeParameters parameters = caseParameters(c);
+        m = anatomy != nullptr ? buildSpineFeModel(*anatomy, parameters, o)
+                               : buildSpineFeModel(buildSpine(c.spine), parameters, o);
     } catch (const FeModelError& e) {
         out.add(Severity::Error, c.model.topLevel, -1, "model.top_level",
                 std::string("the beam model cannot be built: ") + e.what());

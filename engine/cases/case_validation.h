@@ -28,7 +28,8 @@ struct CaseProblem {
 /// (Y) through L3: fix ry of a vertebra, ..."). Warnings: a load on a vertebra fixed in all six
 /// DOFs (it goes straight into the support), a DOF fixed twice to the same value, and a case with
 /// nothing to solve (no load, no gravity, no prescribed value).
-std::vector<CaseProblem> validateCase(const SpineCase& c);
+/// `anatomy`: the case's spine already built (buildSpine(c.spine)); nullptr: built here.
+std::vector<CaseProblem> validateCase(const SpineCase& c, const SpineAnatomy* anatomy = nullptr);
 
 /// True if any problem is an error.
 bool hasErrors(const std::vector<CaseProblem>& problems);

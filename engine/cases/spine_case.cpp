@@ -612,15 +612,23 @@ SpineCase loadSpineCase(const std::filesystem::path& file) {
     return c;
 }
 
-SpineFeModel buildCaseModel(const SpineCase& c) {
+SpineFeParameters caseParameters(const SpineCase& c) {
+    return c.parameters ? *c.parameters : SpineFeParameters::loadDefault();
+}
+
+SpineFeModel buildCaseModel(const SpineCase& c, const SpineAnatomy* anatomy) {
     const std::string origin = c.origin.empty() ? std::string("case") : c.origin;
     auto fail = [&](const std::string& field, const std::string& what) -> void {
         throw CaseFileError(origin + ": " + field + ": " + what);
     };
     SpineFeModel m;
     try {
-        const SpineAnatomy anatomy = buildSpine(c.spine);
-        m = buildSpineFeModel(anatomy, SpineFeParameters::loadDefault(), c.model);
+        const SpineFeParameters parameters = caseParameters(c);
+        if (anatomy != nullptr) {
+            m = buildSpineFeModel(*anatomy, parameters, c.model);
+        } else {
+            m = buildSpineFeModel(buildSpine(c.spine), parameters, c.model);
+        }
     } catch (const FeModelError& e) {
         fail("model", e.what());
     } catch (const std::exception& e) {
@@ -741,7 +749,7 @@ CaseOutcome solveSpineCase(const SpineCase& c, const SolveControl& control) {
         return control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed);
     };
     report(0, plannedTotal, "building the model");
-    out.spine = buildCaseModel(c);
+    out.spine = buildCaseModel(c, control.anatomy.get());
     std::shared_ptr<const FeModel> model;
     try {
         model = FeModel::compile(out.spine.spec);
@@ -1034,6 +1042,7 @@ std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
     };
     check(a.name == b.name, "name");
     check(a.description == b.description, "description");
+    check(a.parameters == b.parameters, "parameters");
     if (compareSpine) {
         check(specToJson(a.spine) == specToJson(b.spine), "spine");
     }

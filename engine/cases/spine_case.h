@@ -15,6 +15,8 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -81,7 +83,14 @@ struct SpineCase {
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero(); ///< m/s^2
 
     std::string outputBasename; ///< results file stem (default: the case file stem)
+
+    /// The material parameters its solve uses: a project's set (caseForSolve), or nullopt for the
+    /// defaults read from the data files (SpineFeParameters::loadDefault()), as for a case file.
+    std::optional<SpineFeParameters> parameters;
 };
+
+/// The parameters a solve of `c` uses (see SpineCase::parameters).
+SpineFeParameters caseParameters(const SpineCase& c);
 
 /// Parses case JSON text. `origin` names the file in messages; `baseDir` resolves relative paths
 /// (the spine file). Throws CaseFileError naming the field.
@@ -138,8 +147,9 @@ void renumberCaseFields(SpineCase& c);
 Eigen::Vector3d caseForceResultant(const SpineCase& c);
 
 /// The spine beam model of a case with its boundary conditions, loads, gravity and damping.
+/// `anatomy`: the case's spine already built (buildSpine(c.spine)); nullptr: built here.
 /// Throws CaseFileError naming the field (an unknown level, an under-constrained model, ...).
-SpineFeModel buildCaseModel(const SpineCase& c);
+SpineFeModel buildCaseModel(const SpineCase& c, const SpineAnatomy* anatomy = nullptr);
 
 /// One output frame: results at a time / load scale.
 struct CaseFrame {
@@ -172,6 +182,9 @@ struct SolveControl {
     /// report.status = FeStatus::Cancelled, message "cancelled after step k of n", and the frames
     /// computed so far.
     const std::atomic<bool>* cancel = nullptr;
+    /// The case's spine already built (buildSpine(c.spine), e.g. the workstation's document's);
+    /// empty: built by the solve.
+    std::shared_ptr<const SpineAnatomy> anatomy;
 };
 
 /// solveSpineCase with progress reports and cancellation (see SolveControl).

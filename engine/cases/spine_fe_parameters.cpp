@@ -3,7 +3,81 @@
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/template_data.h"
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
 namespace spine::engine {
+namespace {
+
+using OJson = nlohmann::ordered_json;
+using Json = nlohmann::json;
+
+constexpr const char* kDataFiles[] = {"disc_stiffness.csv", "ligament_stiffness.csv",
+                                      "fe_defaults.csv"};
+
+/// The keys of one disc's stiffness and one level's ligaments, with their members.
+constexpr std::pair<const char*, double DiscStiffness::*> kDiscKeys[] = {
+    {"flexion_extension_Nm_per_rad", &DiscStiffness::flexionExtension},
+    {"lateral_bending_Nm_per_rad", &DiscStiffness::lateralBending},
+    {"axial_rotation_Nm_per_rad", &DiscStiffness::axialRotation},
+};
+constexpr std::pair<const char*, double LigamentStiffness::*> kLigamentKeys[] = {
+    {"C-C_N_per_m", &LigamentStiffness::cc},
+    {"D-D_N_per_m", &LigamentStiffness::dd},
+    {"E-E_N_per_m", &LigamentStiffness::ee},
+};
+constexpr std::pair<const char*, double SpineFeParameters::*> kConstantKeys[] = {
+    {"disc_density_kg_m3", &SpineFeParameters::discDensity},
+    {"disc_poisson_ratio", &SpineFeParameters::discPoisson},
+    {"disc_shear_coefficient", &SpineFeParameters::discShearCoefficient},
+    {"sacropelvic_E_Pa", &SpineFeParameters::sacropelvicE},
+    {"sacropelvic_radius_m", &SpineFeParameters::sacropelvicRadius},
+    {"ligament_toe_strain", &SpineFeParameters::ligamentToeStrain},
+};
+
+class Reader {
+public:
+    Reader(std::string origin, std::string prefix)
+        : m_origin(std::move(origin)), m_prefix(std::move(prefix)) {}
+    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+        throw FeParametersError(m_origin + ": " + m_prefix + (field.empty() ? "" : ".") + field +
+                                ": " + what);
+    }
+    const Json& object(const Json& j, const std::string& field) const {
+        if (!j.is_object())
+            fail(field, "expected an object");
+        return j;
+    }
+    void allowKeys(const Json& j, const std::string& field,
+                   std::initializer_list<const char*> keys) const {
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            bool known = false;
+            for (const char* k : keys)
+                known = known || it.key() == k;
+            if (!known)
+                fail((field.empty() ? "" : field + ".") + it.key(), "unknown key");
+        }
+    }
+    const Json& member(const Json& j, const char* key, const std::string& field) const {
+        if (!j.contains(key))
+            fail((field.empty() ? "" : field + ".") + key, "missing");
+        return j[key];
+    }
+    double number(const Json& j, const std::string& field) const {
+        if (!j.is_number())
+            fail(field, "expected a number");
+        const double v = j.get<double>();
+        if (!std::isfinite(v))
+            fail(field, "not a finite number");
+        return v;
+    }
+
+private:
+    std::string m_origin, m_prefix;
+};
+
+} // namespace
 
 SpineFeParameters SpineFeParameters::load(const std::filesystem::path& dir) {
     SpineFeParameters p;
@@ -45,6 +119,12 @@ SpineFeParameters SpineFeParameters::load(const std::filesystem::path& dir) {
                             lig + "'");
         }
     }
+    for (const char* name : kDataFiles) {
+        const std::optional<FileFingerprint> print = fileFingerprint(dir / name);
+        if (!print)
+            throw DataError((dir / name).string() + ": cannot be read");
+        p.sources.push_back({name, *print});
+    }
     const CsvTable def = CsvTable::read(dir / "fe_defaults.csv");
     for (const CsvTable::Row& r : def.rows()) {
         const std::string name = def.field(r, "parameter");
@@ -70,6 +150,126 @@ SpineFeParameters SpineFeParameters::load(const std::filesystem::path& dir) {
 
 SpineFeParameters SpineFeParameters::loadDefault() {
     return load(defaultDataDirectory() / "fe");
+}
+
+std::vector<std::string> SpineFeParameters::changedSources(const std::filesystem::path& dir) const {
+    std::vector<std::string> changed;
+    for (const FeDataSource& s : sources) {
+        const std::optional<FileFingerprint> now = fileFingerprint(dir / s.file);
+        if (!now || !(*now == s.fingerprint))
+            changed.push_back(s.file);
+    }
+    return changed;
+}
+
+std::string feParametersToJson(const SpineFeParameters& p) {
+    OJson j;
+    OJson files = OJson::array();
+    for (const FeDataSource& s : p.sources)
+        files.push_back({{"file", s.file},
+                         {"bytes", s.fingerprint.bytes},
+                         {"content_fnv1a64", hashToHex(s.fingerprint.hash)}});
+    j["sources"] = files;
+    OJson discs = OJson::object();
+    for (const auto& [name, d] : p.discs) {
+        OJson o;
+        for (const auto& [key, member] : kDiscKeys)
+            o[key] = d.*member;
+        discs[name] = o;
+    }
+    j["discs"] = discs;
+    OJson ligaments = OJson::object();
+    for (const auto& [name, l] : p.ligaments) {
+        OJson o;
+        for (const auto& [key, member] : kLigamentKeys)
+            o[key] = l.*member;
+        ligaments[name] = o;
+    }
+    j["ligaments"] = ligaments;
+    for (const auto& [key, member] : kConstantKeys)
+        j[key] = p.*member;
+    j["elements_per_disc"] = p.elementsPerDisc;
+    return j.dump();
+}
+
+SpineFeParameters feParametersFromJson(const std::string& objectText, const std::string& origin,
+                                       const std::string& fieldPrefix) {
+    const Reader r(origin, fieldPrefix);
+    Json j;
+    try {
+        j = Json::parse(objectText);
+    } catch (const Json::parse_error& e) {
+        r.fail("", std::string("not valid JSON: ") + e.what());
+    }
+    r.object(j, "");
+    r.allowKeys(j, "",
+                {"sources", "discs", "ligaments", "disc_density_kg_m3", "disc_poisson_ratio",
+                 "disc_shear_coefficient", "sacropelvic_E_Pa", "sacropelvic_radius_m",
+                 "ligament_toe_strain", "elements_per_disc"});
+    SpineFeParameters p;
+    const Json& files = r.member(j, "sources", "");
+    if (!files.is_array())
+        r.fail("sources", "expected an array");
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const std::string f = "sources[" + std::to_string(i) + "]";
+        const Json& o = r.object(files[i], f);
+        r.allowKeys(o, f, {"file", "bytes", "content_fnv1a64"});
+        FeDataSource s;
+        const Json& name = r.member(o, "file", f);
+        if (!name.is_string() || name.get<std::string>().empty())
+            r.fail(f + ".file", "expected a file name");
+        s.file = name.get<std::string>();
+        const Json& bytes = r.member(o, "bytes", f);
+        if (!bytes.is_number_unsigned())
+            r.fail(f + ".bytes", "expected the file's size in bytes");
+        s.fingerprint.bytes = bytes.get<std::uint64_t>();
+        const Json& hash = r.member(o, "content_fnv1a64", f);
+        const auto h = hash.is_string() ? hashFromHex(hash.get<std::string>()) : std::nullopt;
+        if (!h)
+            r.fail(f + ".content_fnv1a64", "expected 16 lower-case hexadecimal digits");
+        s.fingerprint.hash = *h;
+        p.sources.push_back(s);
+    }
+    const Json& discs = r.object(r.member(j, "discs", ""), "discs");
+    for (auto it = discs.begin(); it != discs.end(); ++it) {
+        const std::string f = "discs." + it.key();
+        const Json& o = r.object(*it, f);
+        r.allowKeys(o, f, {kDiscKeys[0].first, kDiscKeys[1].first, kDiscKeys[2].first});
+        DiscStiffness d;
+        for (const auto& [key, member] : kDiscKeys) {
+            d.*member = r.number(r.member(o, key, f), f + "." + key);
+            if (!(d.*member > 0))
+                r.fail(f + "." + key, "must be > 0");
+        }
+        p.discs[it.key()] = d;
+    }
+    const Json& ligaments = r.object(r.member(j, "ligaments", ""), "ligaments");
+    for (auto it = ligaments.begin(); it != ligaments.end(); ++it) {
+        const std::string f = "ligaments." + it.key();
+        const Json& o = r.object(*it, f);
+        r.allowKeys(o, f, {kLigamentKeys[0].first, kLigamentKeys[1].first, kLigamentKeys[2].first});
+        LigamentStiffness l;
+        for (const auto& [key, member] : kLigamentKeys) {
+            l.*member = r.number(r.member(o, key, f), f + "." + key);
+            if (l.*member < 0)
+                r.fail(f + "." + key, "must be >= 0");
+        }
+        p.ligaments[it.key()] = l;
+    }
+    for (const auto& [key, member] : kConstantKeys) {
+        p.*member = r.number(r.member(j, key, ""), key);
+        if (!(p.*member > 0) && std::string(key) != "ligament_toe_strain")
+            r.fail(key, "must be > 0");
+        if (p.*member < 0)
+            r.fail(key, "must be >= 0");
+    }
+    if (!(p.discPoisson < 0.5))
+        r.fail("disc_poisson_ratio", "must be < 0.5");
+    const Json& n = r.member(j, "elements_per_disc", "");
+    if (!n.is_number_integer() || n.get<long long>() < 1 || n.get<long long>() > 1000)
+        r.fail("elements_per_disc", "expected a whole number from 1 to 1000");
+    p.elementsPerDisc = n.get<int>();
+    return p;
 }
 
 } // namespace spine::engine

@@ -16,29 +16,6 @@ bool ScannedSurfaceRef::operator==(const ScannedSurfaceRef& o) const {
            contentHash == o.contentHash && imported == o.imported;
 }
 
-std::optional<FileFingerprint> fileFingerprint(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        return std::nullopt;
-    }
-    FileFingerprint f;
-    f.hash = 14695981039346656037ULL; // FNV-1a 64-bit offset basis
-    std::array<char, 1 << 16> buffer{};
-    while (in) {
-        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        const std::streamsize n = in.gcount();
-        for (std::streamsize i = 0; i < n; ++i) {
-            f.hash ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
-            f.hash *= 1099511628211ULL; // FNV prime
-        }
-        f.bytes += static_cast<std::uint64_t>(n);
-    }
-    if (in.bad()) {
-        return std::nullopt;
-    }
-    return f;
-}
-
 std::optional<MeshUnits> meshUnitsFromName(std::string_view name) {
     for (MeshUnits u :
          {MeshUnits::Metres, MeshUnits::Millimetres, MeshUnits::Centimetres, MeshUnits::Inches}) {

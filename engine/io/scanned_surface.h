@@ -4,6 +4,7 @@
 // registered, or says why it cannot.
 #pragma once
 
+#include "engine/anatomy/file_fingerprint.h"
 #include "engine/anatomy/spine_anatomy.h"
 #include "engine/geometry/spine_meshes.h"
 #include "engine/geometry/tri_mesh.h"
@@ -36,14 +37,6 @@ struct ScannedSurfaceRef {
 
     bool operator==(const ScannedSurfaceRef& o) const;
 };
-
-/// FNV-1a 64-bit hash and size of a file's bytes (to notice a file changed since its import; not
-/// a security check). nullopt if the file cannot be read.
-struct FileFingerprint {
-    std::uint64_t bytes = 0;
-    std::uint64_t hash = 0;
-};
-std::optional<FileFingerprint> fileFingerprint(const std::filesystem::path& file);
 
 /// "millimetres" etc. back to the units (unitsName's inverse); nullopt for anything else.
 std::optional<MeshUnits> meshUnitsFromName(std::string_view name);

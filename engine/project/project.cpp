@@ -114,12 +114,6 @@ OJson spineJson(const SpineSpec& s) {
     return OJson::parse(specToJson(s));
 }
 
-std::string hex64(std::uint64_t v) {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-    return buf;
-}
-
 OJson scannedSurfaceJson(const ScannedSurfaceRef& ref) {
     OJson rotation = OJson::array();
     for (int row = 0; row < 3; ++row) {
@@ -137,7 +131,7 @@ OJson scannedSurfaceJson(const ScannedSurfaceRef& ref) {
             {"repaired", ref.repaired},
             {"file_to_level", place},
             {"file_bytes", ref.fileBytes},
-            {"content_fnv1a64", hex64(ref.contentHash)},
+            {"content_fnv1a64", hashToHex(ref.contentHash)},
             {"imported", ref.imported}};
 }
 
@@ -210,11 +204,11 @@ ScannedSurfaceRef readScannedSurface(const ProjectReader& r, const Json& j, cons
         r.fail(f + ".file_bytes", "expected the file's size in bytes");
     }
     ref.fileBytes = j["file_bytes"].get<std::uint64_t>();
-    const std::string hash = r.requiredString(j, "content_fnv1a64", f);
-    if (hash.size() != 16 || hash.find_first_not_of("0123456789abcdef") != std::string::npos) {
+    const auto hash = hashFromHex(r.requiredString(j, "content_fnv1a64", f));
+    if (!hash) {
         r.fail(f + ".content_fnv1a64", "expected 16 lower-case hexadecimal digits");
     }
-    ref.contentHash = std::stoull(hash, nullptr, 16);
+    ref.contentHash = *hash;
     ref.imported = r.optionalString(j, "imported", f);
     return ref;
 }
@@ -275,6 +269,7 @@ Project defaultProject() {
     for (SpineCase& c : p.cases) {
         c.spine = p.spine;
     }
+    p.feParameters = SpineFeParameters::loadDefault();
     return p;
 }
 
@@ -330,6 +325,7 @@ std::string projectToJson(const Project& project) {
         }
         j["scanned_surfaces"] = scans;
     }
+    j["fe_parameters"] = OJson::parse(feParametersToJson(project.feParameters));
     return j.dump(2) + "\n";
 }
 
@@ -396,7 +392,8 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
     }
     r.allowKeys(j, "",
                 {"format", "version", "spine", "cases", "active_case", "snapshots", "sessions",
-                 "offline_results", "radiographs", "side_bending_cobb_rad", "scanned_surfaces"});
+                 "offline_results", "radiographs", "side_bending_cobb_rad", "scanned_surfaces",
+                 "fe_parameters"});
     const SpineSpec base = templateSpec(origin);
     Project p;
     if (!j.contains("spine")) {
@@ -511,6 +508,24 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
             p.scannedSurfaces.push_back(std::move(ref));
         }
     }
+    if (j.contains("fe_parameters")) {
+        try {
+            p.feParameters =
+                feParametersFromJson(j["fe_parameters"].dump(), origin, "fe_parameters");
+        } catch (const FeParametersError& e) {
+            throw ProjectFileError(e.what());
+        }
+    } else {
+        try {
+            p.feParameters = SpineFeParameters::loadDefault();
+        } catch (const std::exception& e) {
+            throw ProjectFileError(origin +
+                                   ": the project holds no material parameters and the "
+                                   "data files' cannot be read: " +
+                                   e.what());
+        }
+        in.parametersFromDataFiles = true;
+    }
     in.fileVersion = version;
     return p;
 }
@@ -603,6 +618,9 @@ SpineCase caseForSolve(const Project& project, int index, const std::string& pro
     }
     SpineCase c = project.cases[static_cast<std::size_t>(index)];
     c.spine = project.spine;
+    if (!project.feParameters.discs.empty()) {
+        c.parameters = project.feParameters;
+    }
     c.origin = projectName + ": cases[" + std::to_string(index) + "]";
     c.file.clear();
     renumberCaseFields(c);

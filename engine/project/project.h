@@ -71,6 +71,10 @@ struct Project {
     /// Levels shown with a scanned surface instead of their template mesh (at most one per level;
     /// the files are referenced, not copied: loadScannedSurface re-reads them).
     std::vector<ScannedSurfaceRef> scannedSurfaces;
+    /// The material parameters every solve of this project uses (saved with it, with the names and
+    /// fingerprints of the data files they were read from): a result is reproducible from the
+    /// project alone. A new project, and a project saved without them, takes the data files'.
+    SpineFeParameters feParameters;
 };
 
 /// The scanned surface reference of `level`, or nullptr.
@@ -81,6 +85,8 @@ struct ProjectLoadInfo {
     int fileVersion = kProjectVersion; ///< version found in the file (0: a spine file)
     bool migrated = false;             ///< read from an older schema; saving writes the new one
     std::string migratedFrom;          ///< e.g. "spinelab-spine version 1"; empty if not migrated
+    /// The file held no material parameters: the data files' were taken (saving writes them).
+    bool parametersFromDataFiles = false;
 };
 
 /// A new project on the default template with the shipped load cases (defaultLoadCases()).
@@ -107,7 +113,8 @@ Project loadProject(const std::filesystem::path& file, ProjectLoadInfo* info = n
 /// replaced only once the new one is complete. Throws ProjectFileError.
 void saveProject(const std::filesystem::path& file, const Project& project);
 
-/// The case `index` ready to solve: the project's spine, origin "<project name>: cases[i]".
+/// The case `index` ready to solve: the project's spine and material parameters, origin
+/// "<project name>: cases[i]".
 /// Throws ProjectFileError if index is out of range.
 SpineCase caseForSolve(const Project& project, int index,
                        const std::string& projectName = "project");

@@ -20,6 +20,12 @@ add_library(spine_widgets STATIC
     spec_editor.h
     spine_view.h
     units.h
+    view_layers/layer_props.cpp
+    view_layers/layer_props.h
+    view_layers/spine_view_layer.cpp
+    view_layers/spine_view_layer.h
+    view_layers/spine_view_scene.cpp
+    view_layers/spine_view_scene.h
     vtk_view_widget.cpp
     vtk_view_widget.h
 )

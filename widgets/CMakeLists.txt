@@ -20,8 +20,14 @@ add_library(spine_widgets STATIC
     spec_editor.h
     spine_view.h
     units.h
+    view_layers/anatomy_layer.cpp
+    view_layers/anatomy_layer.h
+    view_layers/boundary_condition_layer.cpp
+    view_layers/boundary_condition_layer.h
     view_layers/layer_props.cpp
     view_layers/layer_props.h
+    view_layers/results_layer.cpp
+    view_layers/results_layer.h
     view_layers/spine_view_layer.cpp
     view_layers/spine_view_layer.h
     view_layers/spine_view_scene.cpp

@@ -124,3 +124,25 @@ set_tests_properties(
     gui.spinelab_missing_project_fails gui.spinelab_bad_project_fails
     gui.spinelab_screenshot_whole_window
     PROPERTIES RESOURCE_LOCK xvfb LABELS gui TIMEOUT 240)
+
+# The display layers of SpineView, each on a real renderer (GoogleTest under Xvfb; one ctest entry
+# per layer): gui.layers.<Layer>.
+add_executable(spinelab_view_layer_tests
+    view_layers/layer_test_scene.cpp
+    view_layers/layer_test_scene.h
+    view_layers/layer_tests_main.cpp
+    view_layers/test_anatomy_layer.cpp
+    view_layers/test_boundary_condition_layer.cpp
+    view_layers/test_results_layer.cpp
+    view_layers/test_spine_view_layer.cpp
+)
+target_include_directories(spinelab_view_layer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/view_layers)
+target_link_libraries(spinelab_view_layer_tests PRIVATE spine::widgets Qt6::Test GTest::gtest)
+vtk_module_autoinit(TARGETS spinelab_view_layer_tests MODULES ${VTK_LIBRARIES})
+spinelab_target_defaults(spinelab_view_layer_tests)
+foreach(_suite SpineViewLayer AnatomyLayer BoundaryConditionLayer ResultsLayer)
+    add_test(NAME gui.layers.${_suite}
+        COMMAND ${SPINELAB_XVFB} $<TARGET_FILE:spinelab_view_layer_tests> --gtest_filter=${_suite}.*)
+    set_tests_properties(gui.layers.${_suite} PROPERTIES TIMEOUT 240 LABELS gui
+        RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()

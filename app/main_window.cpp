@@ -147,44 +147,44 @@ void MainWindow::loadUntrackedState() {
 void MainWindow::createDocks() {
     m_tree = new widgets::ModelTree(this);
     m_tree->setObjectName(QStringLiteral("modelTree"));
-    auto* treeDock = new QDockWidget(tr("Model"), this);
-    treeDock->setObjectName(QStringLiteral("modelDock"));
-    treeDock->setWidget(m_tree);
-    addDockWidget(Qt::LeftDockWidgetArea, treeDock);
+    m_modelDock = new QDockWidget(tr("Model"), this);
+    m_modelDock->setObjectName(QStringLiteral("modelDock"));
+    m_modelDock->setWidget(m_tree);
+    addDockWidget(Qt::LeftDockWidgetArea, m_modelDock);
 
     m_properties = new widgets::PropertiesPanel(this);
     m_properties->setObjectName(QStringLiteral("propertiesPanel"));
-    auto* propDock = new QDockWidget(tr("Properties"), this);
-    propDock->setObjectName(QStringLiteral("propertiesDock"));
-    propDock->setWidget(m_properties);
-    addDockWidget(Qt::RightDockWidgetArea, propDock);
+    m_propertiesDock = new QDockWidget(tr("Properties"), this);
+    m_propertiesDock->setObjectName(QStringLiteral("propertiesDock"));
+    m_propertiesDock->setWidget(m_properties);
+    addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
 
     m_patientPanel = new widgets::PatientPanel(m_document, this);
     m_patientPanel->setObjectName(QStringLiteral("patientPanel"));
-    auto* patientDock = new QDockWidget(tr("Patient"), this);
-    patientDock->setObjectName(QStringLiteral("patientDock"));
-    patientDock->setWidget(m_patientPanel);
-    addDockWidget(Qt::RightDockWidgetArea, patientDock);
-    tabifyDockWidget(propDock, patientDock);
+    m_patientDock = new QDockWidget(tr("Patient"), this);
+    m_patientDock->setObjectName(QStringLiteral("patientDock"));
+    m_patientDock->setWidget(m_patientPanel);
+    addDockWidget(Qt::RightDockWidgetArea, m_patientDock);
+    tabifyDockWidget(m_propertiesDock, m_patientDock);
 
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setObjectName(QStringLiteral("undoView"));
     m_undoView->setEmptyLabel(tr("<opened spine>"));
-    auto* undoDock = new QDockWidget(tr("Undo History"), this);
-    undoDock->setObjectName(QStringLiteral("undoDock"));
-    undoDock->setWidget(m_undoView);
-    addDockWidget(Qt::RightDockWidgetArea, undoDock);
-    tabifyDockWidget(patientDock, undoDock);
-    propDock->raise();
+    m_undoDock = new QDockWidget(tr("Undo History"), this);
+    m_undoDock->setObjectName(QStringLiteral("undoDock"));
+    m_undoDock->setWidget(m_undoView);
+    addDockWidget(Qt::RightDockWidgetArea, m_undoDock);
+    tabifyDockWidget(m_patientDock, m_undoDock);
+    m_propertiesDock->raise();
 
     m_dimensionTable = new widgets::DimensionTable(m_document, this);
     m_dimensionTable->setObjectName(QStringLiteral("dimensionTable"));
-    auto* tableDock = new QDockWidget(tr("Dimensions (mm, degrees)"), this);
-    tableDock->setObjectName(QStringLiteral("dimensionDock"));
-    tableDock->setWidget(m_dimensionTable);
-    addDockWidget(Qt::BottomDockWidgetArea, tableDock);
-    tableDock->hide(); // View > Panels shows it; it needs the width of the window
-    resizeDocks({treeDock, propDock}, {250, 400}, Qt::Horizontal);
+    m_dimensionDock = new QDockWidget(tr("Dimensions (mm, degrees)"), this);
+    m_dimensionDock->setObjectName(QStringLiteral("dimensionDock"));
+    m_dimensionDock->setWidget(m_dimensionTable);
+    addDockWidget(Qt::BottomDockWidgetArea, m_dimensionDock);
+    m_dimensionDock->hide(); // View > Panels shows it; it needs the width of the window
+    resizeDocks({m_modelDock, m_propertiesDock}, {250, 400}, Qt::Horizontal);
 }
 
 void MainWindow::createDocumentActions() {
@@ -492,7 +492,8 @@ void MainWindow::createMenus() {
     m_viewMenu->addSeparator();
     QMenu* panels = m_viewMenu->addMenu(tr("&Panels"));
     m_panelsMenu = panels;
-    for (QDockWidget* dock : findChildren<QDockWidget*>())
+    for (QDockWidget* dock : {m_modelDock, m_propertiesDock, m_patientDock, m_undoDock,
+                              m_dimensionDock, m_caseDock, m_resultsDock})
         panels->addAction(dock->toggleViewAction());
 
     QMenu* language = m_viewMenu->addMenu(tr("&Language"));

@@ -17,6 +17,7 @@
 class QAction;
 class QActionGroup;
 class QCloseEvent;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QUndoView;
@@ -172,6 +173,14 @@ private:
     QUndoView* m_undoView = nullptr;
     widgets::ModelTree* m_tree = nullptr;
     widgets::PropertiesPanel* m_properties = nullptr;
+    // The docks (their objectNames key the saved layout).
+    QDockWidget* m_modelDock = nullptr;
+    QDockWidget* m_propertiesDock = nullptr;
+    QDockWidget* m_patientDock = nullptr;
+    QDockWidget* m_undoDock = nullptr;
+    QDockWidget* m_dimensionDock = nullptr;
+    QDockWidget* m_caseDock = nullptr;
+    QDockWidget* m_resultsDock = nullptr;
     QLabel* m_selectionLabel = nullptr;
     QLabel* m_hoverLabel = nullptr;
 

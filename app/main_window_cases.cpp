@@ -39,20 +39,18 @@ constexpr int kMaxRecent = 8;
 void MainWindow::createCaseTools() {
     m_casePanel = new widgets::CasePanel(m_document, this);
     m_casePanel->setObjectName(QStringLiteral("casePanel"));
-    auto* caseDock = new QDockWidget(tr("Load Cases"), this);
-    caseDock->setObjectName(QStringLiteral("caseDock"));
+    m_caseDock = new QDockWidget(tr("Load Cases"), this);
+    m_caseDock->setObjectName(QStringLiteral("caseDock"));
     // In a scroll area: the panel's tables keep a usable height on small screens without forcing
     // the window taller than the screen.
-    auto* scroll = new QScrollArea(caseDock);
+    auto* scroll = new QScrollArea(m_caseDock);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(m_casePanel);
-    caseDock->setWidget(scroll);
-    addDockWidget(Qt::RightDockWidgetArea, caseDock);
-    if (auto* patientDock = findChild<QDockWidget*>(QStringLiteral("patientDock")))
-        tabifyDockWidget(patientDock, caseDock);
-    if (auto* propDock = findChild<QDockWidget*>(QStringLiteral("propertiesDock")))
-        propDock->raise();
+    m_caseDock->setWidget(scroll);
+    addDockWidget(Qt::RightDockWidgetArea, m_caseDock);
+    tabifyDockWidget(m_patientDock, m_caseDock);
+    m_propertiesDock->raise();
 
     connect(m_casePanel, &widgets::CasePanel::solveRequested, this, [this] { solveActiveCase(); });
     connect(m_casePanel, &widgets::CasePanel::editRefused, this, [this](const QString& message) {
@@ -109,10 +107,8 @@ void MainWindow::createCaseMenus() {
     m_analysisMenu->addSeparator();
     QAction* showCases = m_analysisMenu->addAction(tr("Show &Load Cases"));
     connect(showCases, &QAction::triggered, this, [this] {
-        if (auto* dock = findChild<QDockWidget*>(QStringLiteral("caseDock"))) {
-            dock->show();
-            dock->raise();
-        }
+        m_caseDock->show();
+        m_caseDock->raise();
     });
 }
 
@@ -147,12 +143,9 @@ bool MainWindow::solveActiveCase() {
         for (const engine::CaseProblem& problem : m_casePanel->problems())
             if (problem.severity == engine::CaseProblem::Severity::Error)
                 errors << QString::fromStdString(problem.message);
-        if (auto* dock = findChild<QDockWidget*>(QStringLiteral("caseDock"))) {
-            dock->show();
-            dock->raise();
-        }
-        if (auto* tabs = m_casePanel->findChild<QTabWidget*>())
-            tabs->setCurrentIndex(2);
+        m_caseDock->show();
+        m_caseDock->raise();
+        m_casePanel->tabs()->setCurrentIndex(2);
         showError(tr("Load Case Not Ready"),
                   tr("The load case \"%1\" cannot be solved yet:\n\n• %2")
                       .arg(QString::fromStdString(p.cases[static_cast<std::size_t>(active)].name),

@@ -20,13 +20,12 @@ namespace spine::app {
 void MainWindow::createResultsTools() {
     m_resultsPanel = new widgets::ResultsPanel(this);
     m_resultsPanel->setObjectName(QStringLiteral("resultsPanel"));
-    auto* dock = new QDockWidget(tr("Results"), this);
-    dock->setObjectName(QStringLiteral("resultsDock"));
-    dock->setWidget(m_resultsPanel);
-    addDockWidget(Qt::BottomDockWidgetArea, dock);
-    if (auto* tableDock = findChild<QDockWidget*>(QStringLiteral("dimensionDock")))
-        tabifyDockWidget(tableDock, dock);
-    dock->hide(); // shown by the first solve
+    m_resultsDock = new QDockWidget(tr("Results"), this);
+    m_resultsDock->setObjectName(QStringLiteral("resultsDock"));
+    m_resultsDock->setWidget(m_resultsPanel);
+    addDockWidget(Qt::BottomDockWidgetArea, m_resultsDock);
+    tabifyDockWidget(m_dimensionDock, m_resultsDock);
+    m_resultsDock->hide(); // shown by the first solve
 
     auto redraw = [this] {
         if (!m_lastOutcome || m_lastOutcome->frames.empty())
@@ -101,10 +100,8 @@ void MainWindow::createResultsTools() {
         if (glyph < 0 || glyph >= static_cast<int>(m_glyphLoads.size()))
             return;
         m_casePanel->loadView()->selectRow(m_glyphLoads[static_cast<std::size_t>(glyph)]);
-        if (auto* caseDock = findChild<QDockWidget*>(QStringLiteral("caseDock"))) {
-            caseDock->show();
-            caseDock->raise();
-        }
+        m_caseDock->show();
+        m_caseDock->raise();
     });
     connect(m_view, &widgets::SpineView::loadGlyphDragged, this,
             [this](int glyph, Eigen::Vector3d vector, bool finished) {
@@ -141,13 +138,11 @@ void MainWindow::showResults() {
     if (!m_lastOutcome || !m_lastSolvedCase)
         return;
     m_resultsPanel->setResults(*m_lastSolvedCase, *m_lastOutcome);
-    if (auto* dock = findChild<QDockWidget*>(QStringLiteral("resultsDock"))) {
-        const bool wasHidden = dock->isHidden();
-        dock->show();
-        dock->raise();
-        if (wasHidden) // a third of the window: the view and the case panel keep their room
-            resizeDocks({dock}, {height() / 3}, Qt::Vertical);
-    }
+    const bool wasHidden = m_resultsDock->isHidden();
+    m_resultsDock->show();
+    m_resultsDock->raise();
+    if (wasHidden) // a third of the window: the view and the case panel keep their room
+        resizeDocks({m_resultsDock}, {height() / 3}, Qt::Vertical);
     m_resultsFrame = static_cast<int>(m_lastOutcome->frames.size()) - 1;
     if (m_resultsFrame >= 0) {
         const engine::SpineResults& r =

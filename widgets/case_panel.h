@@ -126,6 +126,8 @@ public:
     QListWidget* caseList() const { return m_caseList; }
     QListWidget* checksList() const { return m_checks; }
     QPushButton* solveButton() const { return m_solve; }
+    /// The tabs: boundary conditions, loads, checks.
+    QTabWidget* tabs() const { return m_tabs; }
 
     /// The checks of the active case, as last computed by refresh().
     const std::vector<engine::CaseProblem>& problems() const { return m_problems; }

@@ -32,11 +32,6 @@ namespace {
 
 constexpr double kLandmarkRadiusMm = 1.6;
 
-/// The view's strings keep the translation context of SpineView.
-QString trView(const char* text) {
-    return QCoreApplication::translate("spine::widgets::SpineView", text);
-}
-
 } // namespace
 
 QColor AnatomyLayer::regionColor(engine::Region region) {
@@ -116,7 +111,10 @@ void AnatomyLayer::buildLegend() {
     };
     for (int i = 0; i < 5; ++i) {
         auto text = vtkSmartPointer<vtkTextActor>::New();
-        text->SetInput((QStringLiteral("\u25CF ") + trView(kLabels[i])).toUtf8().constData());
+        text->SetInput((QStringLiteral("\u25CF ") +
+                        QCoreApplication::translate("spine::widgets::SpineView", kLabels[i]))
+                           .toUtf8()
+                           .constData());
         vtkTextProperty* tp = text->GetTextProperty();
         tp->SetFontSize(15);
         tp->BoldOn();
@@ -163,9 +161,12 @@ QString AnatomyLayer::levelLabelText(int level) const {
     if (level < 0 || level >= static_cast<int>(vertebrae.size()))
         return {};
     const engine::Vertebra& v = vertebrae[static_cast<std::size_t>(level)];
-    const QString name =
-        v.region == engine::Region::Sacrum ? trView("Sacrum") : QString::fromStdString(v.name);
-    return scene().isScanned(level) ? trView("%1 (scan)").arg(name) : name;
+    const QString name = v.region == engine::Region::Sacrum
+                             ? QCoreApplication::translate("spine::widgets::SpineView", "Sacrum")
+                             : QString::fromStdString(v.name);
+    return scene().isScanned(level)
+               ? QCoreApplication::translate("spine::widgets::SpineView", "%1 (scan)").arg(name)
+               : name;
 }
 
 void AnatomyLayer::spineChanged() {

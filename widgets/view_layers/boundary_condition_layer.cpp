@@ -38,11 +38,6 @@ namespace spine::widgets {
 
 namespace {
 
-/// The view's strings keep the translation context of SpineView.
-QString trView(const char* text) {
-    return QCoreApplication::translate("spine::widgets::SpineView", text);
-}
-
 // Glyph colours: supports in a grounded teal, forces red, moments violet, the selected load yellow.
 const QColor kSupportColor = QColor::fromRgbF(0.10f, 0.72f, 0.62f);
 const QColor kSupportDarkColor = QColor::fromRgbF(0.04f, 0.30f, 0.26f);
@@ -532,7 +527,9 @@ void BoundaryConditionLayer::rebuildLoadGlyph(int index) {
         const Eigen::Vector3d labelAt =
             tail - dir * 12.0 + Eigen::Vector3d::UnitY() * (std::abs(dir.y()) < 0.7 ? 9.0 : 0.0);
         m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
-        group.push_back(glyphLabel(magnitudeText(magnitude, trView("N")), labelAt, col, dpr));
+        group.push_back(glyphLabel(
+            magnitudeText(magnitude, QCoreApplication::translate("spine::widgets::SpineView", "N")),
+            labelAt, col, dpr));
     } else {
         // Curved arrow (right-hand sense about the moment vector) and a double-headed axis.
         constexpr double kR = 18.0;
@@ -547,7 +544,10 @@ void BoundaryConditionLayer::rebuildLoadGlyph(int index) {
         addPickable(coneMesh(a0 + dir * (axisLen - 7.0), dir, 8.0, 3.6));
         const Eigen::Vector3d labelAt = P + dir * (axisLen + 4.0) + Eigen::Vector3d::UnitY() * 12.0;
         m_loadLabelBase[static_cast<std::size_t>(index)] = labelAt;
-        group.push_back(glyphLabel(magnitudeText(magnitude, trView("N·m")), labelAt, col, dpr));
+        group.push_back(glyphLabel(
+            magnitudeText(magnitude,
+                          QCoreApplication::translate("spine::widgets::SpineView", "N·m")),
+            labelAt, col, dpr));
     }
     for (auto& p : group) {
         p->SetVisibility(isVisible());

@@ -50,7 +50,11 @@ struct SpineViewPointerEvent {
 /// One display layer of a SpineView. The view attaches its layers in drawing order and tells them
 /// when its scene changed; it offers clicks, hovering and drags to them in the reverse order (the
 /// layer drawn last, on top, first) until one takes the event. A layer adds props only to the
-/// renderers of its context and removes all of them when detached.
+/// renderers of its context and removes all of them when detached. Content of its own (glyphs, a
+/// probe pose, a solid mesh with its stresses) reaches a layer through setters of the layer, called
+/// by the application at most once per displayed frame; the layer draws it where the scene draws
+/// the levels (SpineViewScene::displayedPose). Layers other than the view's own are attached with
+/// SpineView::addLayer().
 class SpineViewLayer : public QObject {
     Q_OBJECT
 public:

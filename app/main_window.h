@@ -67,6 +67,9 @@ public:
     bool solveActiveCase();
     /// Analysis > Cancel Solve.
     void cancelSolve();
+    /// Analysis > Material Parameters: shows the project's parameter set and its data files;
+    /// offers to take the data files' current values (one undoable change).
+    void showMaterialParameters();
 
     /// Offers to recover projects autosaved by a SpineLab that did not quit normally (asks the
     /// user for each). Called once after the window is shown.
@@ -211,6 +214,7 @@ private:
     QProgressBar* m_solveProgress = nullptr;
     QToolButton* m_cancelSolveButton = nullptr;
     QAction* m_solveAction = nullptr;
+    QAction* m_materialParametersAction = nullptr;
     QAction* m_cancelSolveAction = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_analysisMenu = nullptr;

@@ -3,7 +3,9 @@
 #include "app/main_window.h"
 #include "app/solve_runner.h"
 #include "app/spine_document.h"
+#include "engine/anatomy/template_data.h"
 #include "widgets/case_panel.h"
+#include "widgets/fe_parameters_dialog.h"
 
 #include <QAction>
 #include <QDateTime>
@@ -105,11 +107,44 @@ void MainWindow::createCaseMenus() {
     m_analysisMenu->addAction(m_solveAction);
     m_analysisMenu->addAction(m_cancelSolveAction);
     m_analysisMenu->addSeparator();
+    m_materialParametersAction = m_analysisMenu->addAction(tr("Material &Parameters…"));
+    m_materialParametersAction->setObjectName(QStringLiteral("materialParametersAction"));
+    m_materialParametersAction->setStatusTip(
+        tr("Show the disc and ligament stiffnesses every solve of this project uses"));
+    connect(m_materialParametersAction, &QAction::triggered, this,
+            &MainWindow::showMaterialParameters);
     QAction* showCases = m_analysisMenu->addAction(tr("Show &Load Cases"));
     connect(showCases, &QAction::triggered, this, [this] {
         m_caseDock->show();
         m_caseDock->raise();
     });
+}
+
+void MainWindow::showMaterialParameters() {
+    const engine::SpineFeParameters& current = m_document->project().feParameters;
+    const std::filesystem::path dir = engine::defaultDataDirectory() / "fe";
+    QStringList changed;
+    for (const std::string& f : current.changedSources(dir))
+        changed << QString::fromStdString(f);
+    std::optional<engine::SpineFeParameters> fromFiles;
+    try {
+        fromFiles = engine::SpineFeParameters::load(dir);
+    } catch (const std::exception&) {
+        // No data files: nothing to offer instead.
+    }
+    std::vector<std::string> order;
+    for (const engine::Disc& d : m_document->anatomy().discs)
+        order.push_back(d.name);
+    widgets::FeParametersDialog dialog(current, order, changed,
+                                       fromFiles && !(*fromFiles == current), this);
+    if (dialog.exec() != QDialog::Accepted || !dialog.useDataFiles() || !fromFiles)
+        return;
+    engine::Project p = m_document->project();
+    p.feParameters = *fromFiles;
+    QString error;
+    if (!m_document->submitProjectEdit(tr("Use the data files' material parameters"), p, {},
+                                       &error))
+        showError(tr("Material Parameters"), error);
 }
 
 void MainWindow::onCasesChanged() {
@@ -159,7 +194,9 @@ bool MainWindow::solveActiveCase() {
         showError(tr("Load Case Not Ready"), QString::fromLocal8Bit(e.what()));
         return false;
     }
-    if (!m_solveRunner->start(c))
+    // The document's spine is the case's (caseForSolve): the solve does not build it again.
+    if (!m_solveRunner->start(c,
+                              std::make_shared<const engine::SpineAnatomy>(m_document->anatomy())))
         return false;
     m_solveProgress->setRange(0, 0); // busy until the first step reports
     m_solveProgress->show();

@@ -18,7 +18,8 @@ bool SolveRunner::isRunning() const {
     return m_thread != nullptr && m_thread->isRunning();
 }
 
-bool SolveRunner::start(const engine::SpineCase& c) {
+bool SolveRunner::start(const engine::SpineCase& c,
+                        std::shared_ptr<const engine::SpineAnatomy> anatomy) {
     if (isRunning())
         return false;
     if (m_thread != nullptr) {
@@ -34,8 +35,9 @@ bool SolveRunner::start(const engine::SpineCase& c) {
         m_error.clear();
     }
     auto solving = m_case;
-    m_thread = QThread::create([this, solving] {
+    m_thread = QThread::create([this, solving, anatomy] {
         engine::SolveControl control;
+        control.anatomy = anatomy;
         control.cancel = &m_cancel;
         control.progress = [this](int done, int total, const std::string& stage) {
             emit progress(done, total, QString::fromStdString(stage));

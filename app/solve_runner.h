@@ -25,7 +25,10 @@ public:
 
     bool isRunning() const;
     /// Starts solving `c` (false if a solve is already running).
-    bool start(const engine::SpineCase& c);
+    /// `anatomy`: the case's spine already built (the document's), so the solve does not build
+    /// it again; nullptr: the solve builds it.
+    bool start(const engine::SpineCase& c,
+               std::shared_ptr<const engine::SpineAnatomy> anatomy = nullptr);
     /// Asks the running solve to stop after the current step (finished() follows).
     void cancel();
     /// Waits for the worker (for closing and tests). True if it ended within `ms`.

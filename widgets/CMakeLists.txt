@@ -8,6 +8,8 @@ add_library(spine_widgets STATIC
     dimension_table.h
     dimension_table_model.cpp
     dimension_table_model.h
+    fe_parameters_dialog.cpp
+    fe_parameters_dialog.h
     gl_check.cpp
     gl_check.h
     model_tree.cpp

@@ -921,7 +921,7 @@ void CasePanel::refreshChecks() {
         return;
     }
     try {
-        m_problems = engine::validateCase(engine::caseForSolve(p, active));
+        m_problems = engine::validateCase(engine::caseForSolve(p, active), &m_editor->anatomy());
     } catch (const std::exception& e) {
         engine::CaseProblem problem;
         problem.severity = engine::CaseProblem::Severity::Error;

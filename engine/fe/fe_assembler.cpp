@@ -113,13 +113,35 @@ SPINE_FE_INLINE void scatterChord(const BeamChordTangent& H, const FeElementBloc
     }
 }
 
-// Node-local 3x3 block (rows r0, columns c0) of node `node`'s diagonal block.
+// Node-local 3x3 block (rows r0, columns c0) of node `node`'s diagonal block. A pivot of an
+// assembled lane group whose node block is unused (FeBlockStructure::laneDiagTerms: nothing but
+// the group's beams and masses there at compile; a load the state attaches to it) takes the
+// terms in its lane input (entry e at 8 e), which the factorisation reads.
 SPINE_FE_INLINE void addNodeBlock(const FeModel& model, BlockLdlt& K, int node, int r0, int c0,
                                   double c, const Matrix3d& m) {
-    const int p = model.blocks.position[static_cast<std::size_t>(node)];
-    if (p >= 0) {
-        add3(K.block(p), r0, c0, c, m);
+    const FeBlockStructure& bs = model.blocks;
+    const int p = bs.position[static_cast<std::size_t>(node)];
+    if (p < 0) {
+        return;
     }
+    if (p < bs.lanePositions && !bs.laneDiagTerms[static_cast<std::size_t>(p)]) {
+        const int li = K.laneInputIndex(p);
+        if (li >= 0) {
+            double* b = K.laneInput() + li;
+            for (int j = 0; j < 3; ++j) {
+                for (int i = 0; i < 3; ++i) {
+                    b[8 * (6 * (c0 + j) + r0 + i)] += c * m(i, j);
+                }
+            }
+            return;
+        }
+    }
+    add3(K.block(p), r0, c0, c, m);
+}
+
+// True if the slot's node is one of the model's (a detached slot, node -1, acts nowhere).
+SPINE_FE_INLINE bool attached(const FeModel& model, int node) {
+    return static_cast<unsigned>(node) < static_cast<unsigned>(model.X0.size());
 }
 
 inline Matrix3d rotatedTriad(const Matrix3d& R, const Matrix3d& Q, bool identity) {
@@ -544,14 +566,17 @@ SPINE_FE_HOT void assembleElements(const FeModel& model, const FeState& state, F
     ws.internalForceScale = std::sqrt(forceScale2);
 }
 
-// The load terms of the configuration (x, R) with load scale lambda and spring inputs: the spring
-// forces (fint = fintElements + springs), the applied loads (fext) and their energies. Without an
-// active spring fint is the element forces: the vectors are swapped, not copied, and
+// The load terms of the configuration (x, R) with the state's load inputs (FeLoadInputs): the
+// spring forces (fint = fintElements + springs), the applied loads (fext) and their energies.
+// Without an active spring fint is the element forces: the vectors are swapped, not copied, and
 // ws.elementsInFint records where the element forces are.
 void assembleLoadForces(const FeModel& model, const FeState& state, FeWorkspace& ws) {
     const auto n6 = static_cast<std::size_t>(ws.fint.size());
-    const bool springs = std::any_of(state.springStiffness.begin(), state.springStiffness.end(),
-                                     [](double k) { return k > 0; });
+    bool springs = false;
+    for (std::size_t s = 0; s < model.springs.size(); ++s) {
+        springs =
+            springs || (state.springStiffness[s] > 0 && attached(model, state.springAt[s].node));
+    }
     if (!springs) {
         if (!ws.elementsInFint) {
             ws.fint.swap(ws.fintElements);
@@ -570,10 +595,10 @@ void assembleLoadForces(const FeModel& model, const FeState& state, FeWorkspace&
     // Virtual springs (haptic coupling): energy 1/2 k |p - y|^2.
     for (std::size_t s = 0; s < model.springs.size(); ++s) {
         const double k = state.springStiffness[s];
-        if (k <= 0) {
+        const FeEnd& at = state.springAt[s];
+        if (k <= 0 || !attached(model, at.node)) {
             continue;
         }
-        const FeEnd& at = model.springs[s].at;
         const auto n = static_cast<std::size_t>(at.node);
         const Vector3d rho = state.R[n] * at.offset;
         const Vector3d d = state.x[n] + rho - state.springTarget[s];
@@ -583,20 +608,32 @@ void assembleLoadForces(const FeModel& model, const FeState& state, FeWorkspace&
         ws.fint.segment<3>(static_cast<Eigen::Index>(6 * n + 3)) += rho.cross(fs);
     }
     const double lambda = state.loadScale;
-    for (const FeForce& fo : model.forces) {
-        const auto n = static_cast<std::size_t>(fo.at.node);
-        const Vector3d rho = state.R[n] * fo.at.offset;
-        const Vector3d F = lambda * (fo.follower ? Vector3d(state.R[n] * fo.force) : fo.force);
+    for (std::size_t i = 0; i < model.forces.size(); ++i) {
+        const bool follower = model.forces[i].follower;
+        const FeEnd& at = state.forceAt[i];
+        if (!attached(model, at.node)) {
+            continue;
+        }
+        const auto n = static_cast<std::size_t>(at.node);
+        const Vector3d rho = state.R[n] * at.offset;
+        const Vector3d F =
+            lambda * (follower ? Vector3d(state.R[n] * state.force[i]) : state.force[i]);
         ws.fext.segment<3>(static_cast<Eigen::Index>(6 * n)) += F;
         ws.fext.segment<3>(static_cast<Eigen::Index>(6 * n + 3)) += rho.cross(F);
-        if (!fo.follower) {
-            const Vector3d p0 = model.X0[n] + model.R0[n] * fo.at.offset;
+        if (!follower) {
+            const Vector3d p0 = model.X0[n] + model.R0[n] * at.offset;
             ws.energies.external -= F.dot(state.x[n] + rho - p0);
         }
     }
-    for (const FeMoment& m : model.moments) {
-        const auto n = static_cast<std::size_t>(m.node);
-        const Vector3d M = lambda * (m.follower ? Vector3d(state.R[n] * m.moment) : m.moment);
+    for (std::size_t i = 0; i < model.moments.size(); ++i) {
+        const int node = state.momentNode[i];
+        if (!attached(model, node)) {
+            continue;
+        }
+        const auto n = static_cast<std::size_t>(node);
+        const Vector3d M =
+            lambda *
+            (model.moments[i].follower ? Vector3d(state.R[n] * state.moment[i]) : state.moment[i]);
         ws.fext.segment<3>(static_cast<Eigen::Index>(6 * n + 3)) += M;
     }
     const Vector3d gravity = lambda * model.spec().gravity;
@@ -609,27 +646,26 @@ void assembleLoadForces(const FeModel& model, const FeState& state, FeWorkspace&
     }
 }
 
-// sign * cK * the tangent terms of the springs and of the applied loads at the configuration
-// (x, R), load scale lambda and spring inputs (targets, stiffness). In the exponential chart the
-// tangent of the residual is the symmetric Hessian of the elastic energy plus -1/2 [tau]x per node
-// (tau: the node's residual moment, zero at equilibrium) plus, per load,
-// K_load = -d(fext)/d(q) - 1/2 [m_ext]x: a dead force at an offset gives the symmetric
-// (F.rho) I - sym(F rho^T); a dead moment M0 gives -1/2 [M0]x; a follower moment M gives
-// +1/2 [M]x; a follower force F at rho gives [F]x (translation-rotation) and +1/2 [rho x F]x.
-// With these Newton converges quadratically (tests FollowerLoads.*, Tangent.*).
+// c * the tangent terms of the springs and of the applied loads at the configuration (x, R)
+// with the load inputs `in`. In the exponential chart the tangent of the residual is the
+// symmetric Hessian of the elastic energy plus -1/2 [tau]x per node (tau: the node's residual
+// moment, zero at equilibrium) plus, per load, K_load = -d(fext)/d(q) - 1/2 [m_ext]x: a dead
+// force at an offset gives the symmetric (F.rho) I - sym(F rho^T); a dead moment M0 gives
+// -1/2 [M0]x; a follower moment M gives +1/2 [M]x; a follower force F at rho gives [F]x
+// (translation-rotation) and +1/2 [rho x F]x. With these Newton converges quadratically (tests
+// FollowerLoads.*, Tangent.*). Every term is on the loaded node's diagonal block.
 void addLoadTangent(const FeModel& model, const std::vector<Vector3d>& x,
-                    const std::vector<Matrix3d>& R, double lambda,
-                    const std::vector<Vector3d>& springTarget,
-                    const std::vector<double>& springStiffness, double c, BlockLdlt& K) {
+                    const std::vector<Matrix3d>& R, const FeLoadInputs& in, double c,
+                    BlockLdlt& K) {
     for (std::size_t s = 0; s < model.springs.size(); ++s) {
-        const double k = springStiffness[s];
-        if (k <= 0) {
+        const double k = in.springStiffness[s];
+        const FeEnd& at = in.springAt[s];
+        if (k <= 0 || !attached(model, at.node)) {
             continue;
         }
-        const FeEnd& at = model.springs[s].at;
         const auto n = static_cast<std::size_t>(at.node);
         const Vector3d rho = R[n] * at.offset;
-        const Vector3d fs = k * (x[n] + rho - springTarget[s]);
+        const Vector3d fs = k * (x[n] + rho - in.springTarget[s]);
         const Matrix3d S = skew(rho);
         const int node = at.node;
         addNodeBlock(model, K, node, 0, 0, c * k, Matrix3d::Identity());
@@ -639,25 +675,36 @@ void addLoadTangent(const FeModel& model, const std::vector<Vector3d>& x,
                              fs.dot(rho) * Matrix3d::Identity();
         addNodeBlock(model, K, node, 3, 3, c, Matrix3d(-k * S * S + geo));
     }
-    for (const FeForce& fo : model.forces) {
-        const auto n = static_cast<std::size_t>(fo.at.node);
-        const Vector3d rho = R[n] * fo.at.offset;
-        const Vector3d F = lambda * (fo.follower ? Vector3d(R[n] * fo.force) : fo.force);
-        if (!fo.follower) {
+    const double lambda = in.loadScale;
+    for (std::size_t i = 0; i < model.forces.size(); ++i) {
+        const bool follower = model.forces[i].follower;
+        const FeEnd& at = in.forceAt[i];
+        if (!attached(model, at.node)) {
+            continue;
+        }
+        const auto n = static_cast<std::size_t>(at.node);
+        const Vector3d rho = R[n] * at.offset;
+        const Vector3d F = lambda * (follower ? Vector3d(R[n] * in.force[i]) : in.force[i]);
+        if (!follower) {
             if (rho.squaredNorm() > 0) {
                 const Matrix3d geo = 0.5 * (F * rho.transpose() + rho * F.transpose()) -
                                      F.dot(rho) * Matrix3d::Identity();
-                addNodeBlock(model, K, fo.at.node, 3, 3, -c, geo);
+                addNodeBlock(model, K, at.node, 3, 3, -c, geo);
             }
         } else {
-            addNodeBlock(model, K, fo.at.node, 0, 3, c, skew(F));
-            addNodeBlock(model, K, fo.at.node, 3, 3, 0.5 * c, skew(rho.cross(F)));
+            addNodeBlock(model, K, at.node, 0, 3, c, skew(F));
+            addNodeBlock(model, K, at.node, 3, 3, 0.5 * c, skew(rho.cross(F)));
         }
     }
-    for (const FeMoment& m : model.moments) {
-        const auto n = static_cast<std::size_t>(m.node);
-        const Vector3d M = lambda * (m.follower ? Vector3d(R[n] * m.moment) : m.moment);
-        addNodeBlock(model, K, m.node, 3, 3, (m.follower ? 0.5 : -0.5) * c, skew(M));
+    for (std::size_t i = 0; i < model.moments.size(); ++i) {
+        const int node = in.momentNode[i];
+        if (!attached(model, node)) {
+            continue;
+        }
+        const bool follower = model.moments[i].follower;
+        const auto n = static_cast<std::size_t>(node);
+        const Vector3d M = lambda * (follower ? Vector3d(R[n] * in.moment[i]) : in.moment[i]);
+        addNodeBlock(model, K, node, 3, 3, (follower ? 0.5 : -0.5) * c, skew(M));
     }
 }
 
@@ -679,8 +726,7 @@ bool FeAssembler::assemble(const FeModel& model, const FeState& state, FeWorkspa
     }
     assembleLoadForces(model, state, ws);
     if (tangent) {
-        addLoadTangent(model, state.x, state.R, state.loadScale, state.springTarget,
-                       state.springStiffness, cK, ws.blockSolver);
+        addLoadTangent(model, state.x, state.R, state, cK, ws.blockSolver);
     }
     if (tangent && options.sparseTangent) {
         fillSparseTangent(model, ws);
@@ -704,27 +750,21 @@ bool FeAssembler::assembleImplicit(const FeModel& model, const FeState& state, F
     if (reuse) {
         ws.energies.strain = ev.strain;
         ws.internalForceScale = ev.forceScale;
-        // The load terms depend on the configuration (the record's), the load scale and the
-        // spring inputs: if those are the record's too, fint, fext, their energies and the blocks
-        // (elements, mass, load terms) are the record's, as left in the workspace.
-        const std::size_t ns = state.springStiffness.size();
-        if (sameDoubles(&state.loadScale, &ev.loadScale, 1) &&
-            (ns == 0 || (sameDoubles(state.springStiffness.data(), ev.springStiffness.data(), ns) &&
-                         sameDoubles(state.springTarget.front().data(),
-                                     ev.springTarget.front().data(), 3 * ns)))) {
+        // The load terms depend on the configuration (the record's) and the load inputs: if
+        // those are the record's too, fint, fext, their energies and the blocks (elements,
+        // mass, load terms) are the record's, as left in the workspace.
+        if (state.sameLoads(ev.loads)) {
             return true;
         }
         // The blocks hold the last evaluation's tangent (elements, mass, old load terms; its
         // configuration is state's).
-        addLoadTangent(model, state.x, state.R, ev.loadScale, ev.springTarget, ev.springStiffness,
-                       -cK, ws.blockSolver);
+        addLoadTangent(model, state.x, state.R, ev.loads, -cK, ws.blockSolver);
     } else {
         assembleElements(model, state, ws, true, cK);
         addMassToTangent(model, state, cM, ws);
     }
     assembleLoadForces(model, state, ws);
-    addLoadTangent(model, state.x, state.R, state.loadScale, state.springTarget,
-                   state.springStiffness, cK, ws.blockSolver);
+    addLoadTangent(model, state.x, state.R, state, cK, ws.blockSolver);
     // No separate finiteness pass: every entry of fint and fext enters the integrator's residual
     // (the fixed ones times 0, and 0 * NaN = 0 * Inf = NaN), whose norm it checks.
     return true;
@@ -737,10 +777,7 @@ void FeAssembler::recordImplicitEvaluation(const FeState& state, FeWorkspace& ws
     simd::copy(ev.u.front().data(), state.u.front().data(), 3 * nn);
     simd::copy(ev.x.front().data(), state.x.front().data(), 3 * nn);
     simd::copy(ev.R.front().data(), state.R.front().data(), 9 * nn);
-    std::copy(state.springTarget.begin(), state.springTarget.end(), ev.springTarget.begin());
-    std::copy(state.springStiffness.begin(), state.springStiffness.end(),
-              ev.springStiffness.begin());
-    ev.loadScale = state.loadScale;
+    ev.loads.assignLoads(state);
     ev.cK = cK;
     ev.cM = cM;
     ev.strain = ws.energies.strain;

@@ -68,10 +68,10 @@ void FeConfiguration::maskFixed(const FeModel& model, Eigen::VectorXd& v6n) {
 
 void FeConfiguration::imposeConstraints(const FeModel& model, FeState& state) {
     const double lambda = state.loadScale;
-    for (const int node : model.constrainedNodes) {
-        const auto n = static_cast<std::size_t>(node);
+    for (std::size_t i = 0; i < model.constrainedNodes.size(); ++i) {
+        const auto n = static_cast<std::size_t>(model.constrainedNodes[i]);
         const auto& fx = model.fixed[n];
-        const auto& val = model.prescribed[n];
+        const auto& val = state.prescribed[i];
         for (int k = 0; k < 3; ++k) {
             if (fx[static_cast<std::size_t>(k)]) {
                 state.u[n](k) = lambda * val[static_cast<std::size_t>(k)];

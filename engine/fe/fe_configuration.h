@@ -18,7 +18,8 @@ struct FeConfiguration {
                                  const Eigen::VectorXd& delta6n, double alpha);
     /// Zeroes the entries of the fixed DOFs of a 6N vector.
     static void maskFixed(const FeModel& model, Eigen::VectorXd& v6n);
-    /// Sets the constrained DOFs to their prescribed values at state.loadScale.
+    /// Sets the constrained DOFs to their prescribed values (state.prescribed) at
+    /// state.loadScale.
     static void imposeConstraints(const FeModel& model, FeState& state);
     /// Gathers r = fext - fint (6N) into free DOFs.
     static void gatherResidual(const FeModel& model, const Eigen::VectorXd& full6n,

@@ -113,7 +113,9 @@ struct FeBlockStructure {
     /// Per lane position: the block of its next neighbour, of its anchor (-1 if fill only).
     std::vector<int> laneNextBlock, laneAnchorBlock;
     /// Per lane position of an assembled group: 1 if its diagonal node block also has terms
-    /// (an element other than the group's beams, a spring, a load); else that block is unused.
+    /// (an element other than the group's beams, or the initial attachment of a load slot);
+    /// else that block is unused: a load the state attaches there adds its terms to the
+    /// group's input (BlockLdlt::laneInput) instead.
     std::vector<char> laneDiagTerms;
 };
 
@@ -138,18 +140,23 @@ struct FeTruss {
     int spec = -1;
 };
 
+/// A force slot: whether it is a follower force (the model's: it decides the tangent's
+/// symmetry) and its initial attachment and value (the spec's; FeState::forceAt / force hold the
+/// ones in use).
 struct FeForce {
     FeEnd at;
     Eigen::Vector3d force = Eigen::Vector3d::Zero(); ///< in W, or in the node frame if follower
     bool follower = false;
 };
 
+/// A moment slot: follower or not, initial node and value (FeState::momentNode / moment).
 struct FeMoment {
     int node = -1;
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero(); ///< in W, or in the node frame if follower
     bool follower = false;
 };
 
+/// A virtual spring slot: its initial attachment (FeState::springAt).
 struct FeSpring {
     FeEnd at;
 };
@@ -176,11 +183,14 @@ public:
 
     std::vector<FeBeam> beams;
     std::vector<FeTruss> trusses;
+    /// The load slots (spec forces, moments, springs): where loads can act and of what kind;
+    /// their attachments and values are state inputs (FeLoadInputs), initially these.
     std::vector<FeForce> forces;
     std::vector<FeMoment> moments;
     std::vector<FeSpring> springs;
 
-    std::vector<std::array<bool, 6>> fixed; ///< per node
+    std::vector<std::array<bool, 6>> fixed; ///< per node (defines the DOF numbering)
+    /// Per node: the spec's prescribed values of its fixed DOFs, the initial FeState::prescribed.
     std::vector<std::array<double, 6>> prescribed;
     std::vector<int> dofToFree; ///< 6N -> permuted free index or -1
     std::vector<int> freeToDof; ///< permuted free index -> DOF

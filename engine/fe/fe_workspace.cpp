@@ -26,8 +26,7 @@ FeWorkspace::FeWorkspace(const FeModel& model)
     lastEvaluation.u = backup.u;
     lastEvaluation.x = backup.x;
     lastEvaluation.R = backup.R;
-    lastEvaluation.springTarget = backup.springTarget;
-    lastEvaluation.springStiffness = backup.springStiffness;
+    lastEvaluation.loads = static_cast<const FeLoadInputs&>(backup);
 }
 
 } // namespace spine::engine

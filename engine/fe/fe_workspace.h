@@ -61,11 +61,10 @@ struct FeWorkspace {
     /// configuration and reuses the element forces and tangent blocks.
     struct Evaluation {
         bool valid = false;
-        double cK = 0, cM = 0, loadScale = 0, strain = 0, forceScale = 0;
+        double cK = 0, cM = 0, strain = 0, forceScale = 0;
         std::vector<Eigen::Vector3d> u, x;
         std::vector<Eigen::Matrix3d> R;
-        std::vector<Eigen::Vector3d> springTarget;
-        std::vector<double> springStiffness;
+        FeLoadInputs loads;
     } lastEvaluation;
     /// The element forces are held by fint, not fintElements (no active spring: the assembler
     /// swaps the vectors instead of copying; fintElements is then stale).

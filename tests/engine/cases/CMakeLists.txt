@@ -4,6 +4,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(spine_cases_tests
     case_rules_test.cpp
     case_test.cpp
+    grab_test.cpp
     model_test.cpp
     spine_model_test.cpp
 )

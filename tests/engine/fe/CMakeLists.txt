@@ -4,6 +4,7 @@ add_executable(spine_fe_tests
     beam_analytic_test.cpp
     dynamics_test.cpp
     follower_load_test.cpp
+    load_inputs_test.cpp
 )
 target_link_libraries(spine_fe_tests PRIVATE spine::fe GTest::gtest_main)
 spinelab_target_defaults(spine_fe_tests)

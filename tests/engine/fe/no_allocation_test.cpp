@@ -16,7 +16,12 @@
 
 namespace {
 std::atomic<long> gAllocations{0};
+// Not inlined: GCC would otherwise match the inlined std::free against the replaced operator new
+// at some call sites (-Wmismatched-new-delete).
+[[gnu::noinline]] void release(void* p) noexcept {
+    std::free(p);
 }
+} // namespace
 
 void* operator new(std::size_t n) {
     ++gAllocations;
@@ -40,28 +45,28 @@ void* operator new[](std::size_t n, std::align_val_t a) {
     return operator new(n, a);
 }
 void operator delete(void* p) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete[](void* p) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete(void* p, std::align_val_t) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete[](void* p, std::align_val_t) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-    std::free(p);
+    release(p);
 }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-    std::free(p);
+    release(p);
 }
 
 namespace spine::engine {
@@ -152,6 +157,61 @@ TEST(NoAllocation, ImplicitStepsWithFollowerLoads) {
     EXPECT_EQ(run.ok, 100);
 }
 
+// The inputs of step i of a session that grabs, moves and releases the spring (at changing nodes
+// and offsets), changes the force's value and point, and moves the prescribed base.
+void changeInputs(const FeModel& model, FeState& s, int i) {
+    const int n = 10 + (7 * i) % 50;
+    const auto k = static_cast<std::size_t>(n);
+    switch (i % 5) {
+    case 0: // grab at a new node and offset
+        s.springAt[0] = s.attachment(n, s.x[k] + Eigen::Vector3d(0, 0.01, 0.002 * (i % 3)));
+        s.springTarget[0] = s.x[k] + Eigen::Vector3d(0, 0.012, 0);
+        s.springStiffness[0] = 200.0;
+        break;
+    case 1: // drag
+        s.springTarget[0].y() += 1e-3;
+        break;
+    case 2: // release (off, or detached)
+        if (i % 2 == 0) {
+            s.springStiffness[0] = 0;
+        } else {
+            s.springAt[0].node = -1;
+        }
+        break;
+    case 3: // the force's value and point
+        s.force[0] = Eigen::Vector3d(0.1, -1.0 - 0.001 * i, 0);
+        s.forceAt[0] = s.attachment(n, s.x[k] + Eigen::Vector3d(0, 0, 0.01));
+        break;
+    default: // the base
+        (*s.prescribedOf(model, 0))[1] = 1e-5 * (i % 7);
+        break;
+    }
+}
+
+// Grabs, drags and releases of the spring, changed forces and a moving base between steps.
+TEST(NoAllocation, ImplicitStepsWithChangedInputs) {
+    auto model = FeModel::compile(hapticCantilever());
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 1.0);
+    FeImplicitOptions o;
+    o.dt = 1e-3;
+    o.maxIterations = 3;
+    o.acceptUnconverged = true;
+    FeImplicitIntegrator im(*model, o);
+    im.initialize(s, ws);
+    ASSERT_TRUE(im.step(s, ws).ok());
+    const Eigen::Vector3d before = s.x.back();
+    const long allocations = gAllocations.load();
+    int ok = 0;
+    for (int i = 0; i < 200; ++i) {
+        changeInputs(*model, s, i);
+        ok += im.step(s, ws).ok() ? 1 : 0;
+    }
+    EXPECT_EQ(gAllocations.load() - allocations, 0);
+    EXPECT_EQ(ok, 200);
+    EXPECT_GT((s.x.back() - before).norm(), 1e-4); // the inputs moved it
+}
+
 TEST(NoAllocation, ExplicitSteps) {
     auto model = FeModel::compile(hapticCantilever());
     FeWorkspace ws(*model);
@@ -180,6 +240,35 @@ TEST(NoAllocation, StaticEquilibriumIterations) {
     EXPECT_EQ(gAllocations.load() - before, 0);
     EXPECT_TRUE(r.ok());
     EXPECT_GT(r.iterations, 0);
+}
+
+TEST(NoAllocation, ExplicitStepsWithChangedInputs) {
+    auto model = FeModel::compile(hapticCantilever());
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 1.0);
+    const double dt = 0.5 * FeExplicitIntegrator::stableTimeStep(*model, s, ws);
+    FeExplicitIntegrator ex(*model, dt);
+    ex.initialize(s, ws);
+    ASSERT_TRUE(ex.step(s, ws).ok());
+    const long before = gAllocations.load();
+    for (int i = 0; i < 500; ++i) {
+        changeInputs(*model, s, i / 20);
+        ASSERT_TRUE(ex.step(s, ws).ok());
+    }
+    EXPECT_EQ(gAllocations.load() - before, 0);
+}
+
+TEST(NoAllocation, StaticEquilibriumWithChangedInputs) {
+    auto model = FeModel::compile(hapticCantilever());
+    FeWorkspace ws(*model);
+    FeState s = FeState::initial(*model, 1.0);
+    ASSERT_TRUE(FeStaticSolver::equilibrate(*model, s, ws).ok());
+    const long before = gAllocations.load();
+    for (int i = 0; i < 10; ++i) {
+        changeInputs(*model, s, i);
+        EXPECT_TRUE(FeStaticSolver::equilibrate(*model, s, ws).ok());
+    }
+    EXPECT_EQ(gAllocations.load() - before, 0);
 }
 
 } // namespace

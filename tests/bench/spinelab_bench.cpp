@@ -10,6 +10,9 @@
 //   spinelab-bench --phases MODEL      assembly / factorisation / solve cost of one implicit step
 //   spinelab-bench --profile MODEL STEPS [explicit]
 //                                      STEPS steps and nothing else (valgrind --tool=callgrind)
+//   spinelab-bench --grab MODEL        the cost of changing the state's load inputs (a spring
+//                                      attached at a new node and offset, a force's new value and
+//                                      point) against a full compile of the model
 // MODEL: cantilever473 or spine28. Steps per second are given per CPU second of the benchmark
 // thread (one core's capacity, robust on a shared machine) and per wall-clock second.
 #include "engine/anatomy/spine_builder.h"
@@ -25,7 +28,9 @@
 #include <benchmark/benchmark.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -325,6 +330,118 @@ int phases(const std::string& which, const FeModelSpec& spec) {
     return 0;
 }
 
+// The cost of the load inputs (FeLoadInputs) against a full compile: the model with one spring
+// slot (off, at its first node) is stepped implicitly with inputs unchanged, with the spring on,
+// dragged (target moved every step), grabbed at a new node and offset every step (every node in
+// turn, disc nodes included), and with the force's value and point changed every step.
+int grab(const std::string& which, FeModelSpec spec) {
+    FeSpringSpec slot;
+    slot.at.node = 0;
+    spec.springs.push_back(slot);
+    using Clock = std::chrono::steady_clock;
+    double compileCpu = INFINITY, workspaceCpu = INFINITY, compileWall = INFINITY;
+    for (int k = 0; k < 5; ++k) {
+        const auto w0 = Clock::now();
+        const double c0 = threadSeconds();
+        auto model = FeModel::compile(spec);
+        const double c1 = threadSeconds();
+        FeWorkspace ws(*model);
+        FeState st = FeState::initial(*model, 1.0);
+        const double c2 = threadSeconds();
+        compileCpu = std::min(compileCpu, c1 - c0);
+        workspaceCpu = std::min(workspaceCpu, c2 - c1);
+        compileWall =
+            std::min(compileWall, std::chrono::duration<double>(Clock::now() - w0).count());
+    }
+    Stepper s(spec);
+    const FeModel& model = *s.model;
+    FeState& st = s.implicitState;
+    const int nodes = model.nodeCount();
+    const double k = 1e3; // N/m
+    int next = 0;
+    // A new grab: the next node (cycling through all), an offset that changes with it, the target
+    // 1 mm away from the grabbed point.
+    auto grabNext = [&] {
+        next = (next + 7) % nodes;
+        const auto n = static_cast<std::size_t>(next);
+        const Eigen::Vector3d p =
+            st.x[n] + Eigen::Vector3d(0.002 * (next % 5), 0.001, -0.002 * (next % 3));
+        st.springAt[0] = st.attachment(next, p);
+        st.springTarget[0] = p + Eigen::Vector3d(0.001, 0, 0);
+        st.springStiffness[0] = k;
+    };
+    // The input write alone.
+    volatile double sink = 0; // keeps the input writes
+    const double write = stepsPerSecond(
+                             [&] {
+                                 grabNext();
+                                 sink = sink + st.springAt[0].offset.x();
+                             },
+                             0.2)
+                             .perCpuSecond;
+    s.implicitStep->initialize(st, *s.ws);
+    st.springStiffness[0] = 0;
+    const double steady = stepsPerSecond([&] { s.implicit(); }, 0.5).perCpuSecond;
+    st.springStiffness[0] = k;
+    s.implicitStart.springStiffness[0] = k;
+    const double on = stepsPerSecond([&] { s.implicit(); }, 0.5).perCpuSecond;
+    const double drag = stepsPerSecond(
+                            [&] {
+                                st.springTarget[0].y() += 1e-7;
+                                s.implicit();
+                            },
+                            0.5)
+                            .perCpuSecond;
+    const double grabbed = stepsPerSecond(
+                               [&] {
+                                   grabNext();
+                                   s.implicit();
+                               },
+                               0.5)
+                               .perCpuSecond;
+    s.implicitStart.springStiffness[0] = 0;
+    st.springStiffness[0] = 0;
+    const std::size_t fo = 0;
+    const bool hasForce = !model.forces.empty();
+    double forced = 0;
+    if (hasForce) {
+        const Eigen::Vector3d f0 = st.force[fo];
+        int i = 0;
+        forced = stepsPerSecond(
+                     [&] {
+                         ++i;
+                         st.force[fo] = f0 * (1.0 + 1e-3 * (i % 10));
+                         st.forceAt[fo].offset = Eigen::Vector3d(0.001 * (i % 4), 0, 0);
+                         s.implicit();
+                     },
+                     0.5)
+                     .perCpuSecond;
+    }
+    const double us = 1e6;
+    std::printf("%s (%d nodes): full compile %.2f ms CPU (FeModel::compile %.2f ms + workspace "
+                "and state %.2f ms; %.2f ms wall)\n",
+                which.c_str(), nodes, 1e3 * (compileCpu + workspaceCpu), 1e3 * compileCpu,
+                1e3 * workspaceCpu, 1e3 * compileWall);
+    std::printf(
+        "  input write of a grab (springAt from a world point, target, stiffness): %.3f us\n",
+        us / write);
+    std::printf("  implicit step, inputs unchanged, spring off:               %7.1f us\n",
+                us / steady);
+    std::printf("  implicit step, spring on, unchanged:                       %7.1f us\n", us / on);
+    std::printf("  implicit step, spring dragged (target moved every step):   %7.1f us\n",
+                us / drag);
+    std::printf("  implicit step, grabbed at a new node and offset every step: %6.1f us "
+                "(the grab: %+.1f us on the step with the spring on)\n",
+                us / grabbed, us / grabbed - us / on);
+    if (hasForce) {
+        std::printf("  implicit step, force value and point changed every step:  %7.1f us "
+                    "(%+.1f us on the unchanged step)\n",
+                    us / forced, us / forced - us / steady);
+    }
+    std::printf("(CPU time of the benchmark thread; compile: best of 5)\n");
+    return 0;
+}
+
 #if defined(SPINELAB_HAVE_GBENCH)
 int gbench(int argc, char** argv) {
     // Steppers are built once per model and shared by the two benchmarks of the model.
@@ -372,6 +489,9 @@ constexpr const char* kUsage =
     "                                           step (MODEL: spine = spine28, spineN: N beams per\n"
     "                                           disc, cantileverN: N nodes)\n"
     "       spinelab-bench --profile MODEL STEPS [explicit]   STEPS steps, for valgrind/perf\n"
+    "       spinelab-bench --grab MODEL         the cost of a grab (a spring attached at a new\n"
+    "                                           node and offset) and of a changed force against\n"
+    "                                           a full compile of the model\n"
     "       spinelab-bench --gbench [Google Benchmark options]\n";
 
 int main(int argc, char** argv) {
@@ -380,7 +500,7 @@ int main(int argc, char** argv) {
         std::fputs(kUsage, stdout);
         return 0;
     }
-    if (first == "--profile" || first == "--phases") {
+    if (first == "--profile" || first == "--phases" || first == "--grab") {
         const std::string model = argc > 2 ? argv[2] : "";
         FeModelSpec spec;
         if (!named(model, spec)) {
@@ -392,6 +512,9 @@ int main(int argc, char** argv) {
         }
         if (first == "--phases") {
             return phases(model, spec);
+        }
+        if (first == "--grab") {
+            return grab(model, spec);
         }
         char* end = nullptr;
         const long steps = argc > 3 ? std::strtol(argv[3], &end, 10) : 0;

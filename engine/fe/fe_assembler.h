@@ -20,8 +20,9 @@ struct FeAssembler {
         bool sparseTangent = false;
     };
 
-    /// Fills ws.fint, ws.fext, ws.energies (potential parts) and, if requested, the tangent.
-    /// Returns false if any force is not finite. Allocates nothing.
+    /// Fills ws.fint, ws.fext, ws.energies (potential parts) and, if requested, the tangent, with
+    /// the loads and springs of the state's inputs (FeLoadInputs). Returns false if any force is
+    /// not finite. Allocates nothing.
     static bool assemble(const FeModel& model, const FeState& state, FeWorkspace& ws,
                          const Options& options);
 
@@ -30,8 +31,9 @@ struct FeAssembler {
     /// `sameConfiguration` (the caller has checked that state's u, x and R are bitwise those of
     /// the record, sameAsLastEvaluation: a time step starts where the previous one ended) and
     /// cK, cM are those of the record; the spring and load terms are redone unless the load
-    /// scale and the spring inputs are also the record's (then fint, fext and the load energies
-    /// are kept: those of the record, left in the workspace since recordImplicitEvaluation).
+    /// inputs (FeLoadInputs: load scale, the slots' attachments and values) are also the
+    /// record's (then fint, fext and the load energies are kept: those of the record, left in
+    /// the workspace since recordImplicitEvaluation).
     /// Invalidates the record (the factorisation that follows works in place). Returns true:
     /// non-finite forces show in the residual the caller forms from every entry of fint and fext
     /// (FeImplicitIntegrator checks its norm).

@@ -379,43 +379,49 @@ int grab(const std::string& which, FeModelSpec spec) {
                              },
                              0.2)
                              .perCpuSecond;
-    s.implicitStep->initialize(st, *s.ws);
-    st.springStiffness[0] = 0;
-    const double steady = stepsPerSecond([&] { s.implicit(); }, 0.5).perCpuSecond;
-    st.springStiffness[0] = k;
-    s.implicitStart.springStiffness[0] = k;
-    const double on = stepsPerSecond([&] { s.implicit(); }, 0.5).perCpuSecond;
-    const double drag = stepsPerSecond(
-                            [&] {
-                                st.springTarget[0].y() += 1e-7;
-                                s.implicit();
-                            },
-                            0.5)
-                            .perCpuSecond;
-    const double grabbed = stepsPerSecond(
-                               [&] {
-                                   grabNext();
-                                   s.implicit();
-                               },
-                               0.5)
-                               .perCpuSecond;
-    s.implicitStart.springStiffness[0] = 0;
-    st.springStiffness[0] = 0;
+    // Each kind of step in five rounds of 0.2 s, interleaved; the best round (a noisy machine).
+    auto best = [](double& rate, double r) { rate = std::max(rate, r); };
+    double steady = 0, on = 0, drag = 0, grabbed = 0, forced = 0;
     const std::size_t fo = 0;
     const bool hasForce = !model.forces.empty();
-    double forced = 0;
-    if (hasForce) {
-        const Eigen::Vector3d f0 = st.force[fo];
-        int i = 0;
-        forced = stepsPerSecond(
-                     [&] {
-                         ++i;
-                         st.force[fo] = f0 * (1.0 + 1e-3 * (i % 10));
-                         st.forceAt[fo].offset = Eigen::Vector3d(0.001 * (i % 4), 0, 0);
-                         s.implicit();
-                     },
-                     0.5)
-                     .perCpuSecond;
+    const Eigen::Vector3d f0 = hasForce ? st.force[fo] : Eigen::Vector3d::Zero();
+    int i = 0;
+    for (int round = 0; round < 5; ++round) {
+        s.implicitStep->initialize(st, *s.ws);
+        st.springStiffness[0] = 0;
+        best(steady, stepsPerSecond([&] { s.implicit(); }, 0.2).perCpuSecond);
+        st.springStiffness[0] = k;
+        s.implicitStart.springStiffness[0] = k;
+        best(on, stepsPerSecond([&] { s.implicit(); }, 0.2).perCpuSecond);
+        best(drag, stepsPerSecond(
+                       [&] {
+                           st.springTarget[0].y() += 1e-7;
+                           s.implicit();
+                       },
+                       0.2)
+                       .perCpuSecond);
+        best(grabbed, stepsPerSecond(
+                          [&] {
+                              grabNext();
+                              s.implicit();
+                          },
+                          0.2)
+                          .perCpuSecond);
+        s.implicitStart.springStiffness[0] = 0;
+        st.springStiffness[0] = 0;
+        if (hasForce) {
+            best(forced, stepsPerSecond(
+                             [&] {
+                                 ++i;
+                                 st.force[fo] = f0 * (1.0 + 1e-3 * (i % 10));
+                                 st.forceAt[fo].offset = Eigen::Vector3d(0.001 * (i % 4), 0, 0);
+                                 s.implicit();
+                             },
+                             0.2)
+                             .perCpuSecond);
+            st.force[fo] = f0;
+            st.forceAt[fo].offset.setZero();
+        }
     }
     const double us = 1e6;
     std::printf("%s (%d nodes): full compile %.2f ms CPU (FeModel::compile %.2f ms + workspace "
@@ -438,7 +444,8 @@ int grab(const std::string& which, FeModelSpec spec) {
                     "(%+.1f us on the unchanged step)\n",
                     us / forced, us / forced - us / steady);
     }
-    std::printf("(CPU time of the benchmark thread; compile: best of 5)\n");
+    std::printf("(CPU time of the benchmark thread; best of 5 compiles and of 5 interleaved rounds "
+                "of 0.2 s per kind of step)\n");
     return 0;
 }
 

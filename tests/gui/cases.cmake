@@ -1,4 +1,4 @@
-# Load cases, projects, solving, autosave and recovery (issue 4).
+# Load cases, projects, solving, autosave and recovery.
 add_executable(spinelab_cases_tests test_cases_gui.cpp)
 set_target_properties(spinelab_cases_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(spinelab_cases_tests PRIVATE spinelab_gui_test_window)
@@ -7,4 +7,5 @@ spinelab_add_gui_tests(spinelab_cases_tests cases 300
     shippedCasesAndPresets underConstrainedCaseIsExplainedNotSolved buildSolveUndoSaveReopen
     solveCanBeCancelled olderSpineFileIsConverted brokenFilesRefusedAndUntouched
     autosaveAndRecovery draggingAForceIsOneUndoStep snapshotsRestoreTheSpine
-    pickedSurfacePointSetsTheForcePoint sideBendingIsSavedWithTheProject)
+    pickedSurfacePointSetsTheForcePoint sideBendingIsSavedWithTheProject
+    materialParametersBelongToTheProject)

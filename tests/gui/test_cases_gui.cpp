@@ -11,6 +11,7 @@
 #include "engine/project/project.h"
 #include "gui_test_window.h"
 #include "widgets/case_panel.h"
+#include "widgets/fe_parameters_dialog.h"
 #include "widgets/patient_panel.h"
 #include "widgets/results_panel.h"
 #include "widgets/results_table_model.h"
@@ -26,6 +27,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
@@ -33,6 +35,7 @@
 #include <QUuid>
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 using spine::app::MainWindow;
@@ -61,6 +64,7 @@ private slots:
     void snapshotsRestoreTheSpine();
     void pickedSurfacePointSetsTheForcePoint();
     void sideBendingIsSavedWithTheProject();
+    void materialParametersBelongToTheProject();
 
 private:
     CasePanel* panel() const { return m_window->casePanel(); }
@@ -519,6 +523,62 @@ void CasesGuiTest::sideBendingIsSavedWithTheProject() {
                      30.0) < 1e-9);
     QCOMPARE(reopened.document()->project().bending.mainThoracic,
              doc()->project().bending.mainThoracic);
+}
+
+void CasesGuiTest::materialParametersBelongToTheProject() {
+    using spine::engine::SpineFeParameters;
+    const SpineFeParameters defaults = SpineFeParameters::loadDefault();
+    QVERIFY(doc()->project().feParameters == defaults);
+
+    // A calibrated set (what the beam-solid calibration will write): one undoable project edit.
+    spine::engine::Project p = doc()->project();
+    const double k = p.feParameters.discs.at("T8-T9").flexionExtension * 2;
+    p.feParameters.discs.at("T8-T9").flexionExtension = k;
+    QString error;
+    QVERIFY2(doc()->submitProjectEdit(QStringLiteral("Calibrate T8-T9"), p, {}, &error),
+             qPrintable(error));
+
+    // Analysis > Material Parameters shows the project's set and offers the data files' values.
+    // (Read in the dialog, checked after it closed: a failed check must not leave it open.)
+    bool shown = false, offered = false;
+    QString firstDisc, t8t9;
+    QTimer::singleShot(0, this, [&] {
+        auto* dialog = m_window->findChild<spine::widgets::FeParametersDialog*>();
+        if (dialog == nullptr)
+            return;
+        shown = true;
+        QTableWidget* discs = dialog->discTable();
+        firstDisc = discs->verticalHeaderItem(0)->text();
+        for (int r = 0; r < discs->rowCount(); ++r)
+            if (discs->verticalHeaderItem(r)->text() == QStringLiteral("T8-T9") &&
+                discs->item(r, 0))
+                t8t9 = discs->item(r, 0)->text();
+        if (const QString shots = qEnvironmentVariable("SPINELAB_GUI_SHOTS"); !shots.isEmpty())
+            dialog->grab().save(shots + QStringLiteral("/material_parameters.png"));
+        auto* use = dialog->findChild<QPushButton*>(QStringLiteral("useDataFilesButton"));
+        offered = use != nullptr;
+        if (offered)
+            use->click();
+        else
+            dialog->reject();
+    });
+    m_window->showMaterialParameters();
+    QVERIFY(shown);
+    QCOMPARE(firstDisc, QStringLiteral("C1-C2"));                             // cranial to caudal
+    QCOMPARE(t8t9, QLocale().toString(k * std::numbers::pi / 180.0, 'f', 3)); // N m/deg
+    QVERIFY(offered);
+    QVERIFY(doc()->project().feParameters == defaults);
+    doc()->undoStack()->undo();
+    QCOMPARE(doc()->project().feParameters.discs.at("T8-T9").flexionExtension, k);
+
+    // Saved with the project and read back bit for bit; the solve of the case uses it.
+    const QString file = m_tmp.filePath(QStringLiteral("calibrated.spinelab"));
+    spine::engine::saveProject(file.toStdString(), doc()->project());
+    const auto back = spine::engine::loadProject(file.toStdString());
+    QVERIFY(back.feParameters == doc()->project().feParameters);
+    const auto c = spine::engine::caseForSolve(back, 0);
+    QVERIFY(c.parameters.has_value());
+    QCOMPARE(c.parameters->discs.at("T8-T9").flexionExtension, k);
 }
 
 int main(int argc, char** argv) {

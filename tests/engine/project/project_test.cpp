@@ -429,5 +429,79 @@ TEST(ProjectScannedSurfaces, BadReferencesAreRefusedNamingTheField) {
     }
 }
 
+TEST(ProjectFeParameters, TheProjectKeepsItsParameterSetExactlyAndItsSolvesUseIt) {
+    Project p = defaultProject();
+    const SpineFeParameters defaults = SpineFeParameters::loadDefault();
+    EXPECT_EQ(p.feParameters, defaults);
+    ASSERT_EQ(defaults.sources.size(), 3u);
+    for (const FeDataSource& s : defaults.sources) {
+        EXPECT_GT(s.fingerprint.bytes, 0u) << s.file;
+        EXPECT_EQ(s.fingerprint, *fileFingerprint(defaultDataDirectory() / "fe" / s.file));
+    }
+    EXPECT_TRUE(defaults.changedSources(defaultDataDirectory() / "fe").empty());
+
+    // A calibrated set: a stiffer T8-T9, values that are not short decimals.
+    p.feParameters.discs.at("T8-T9").flexionExtension *= 2.0 / 3.0 * 3.1;
+    p.feParameters.ligaments.at("L4-L5").ee = 1.0 / 3.0 * 1e5;
+    p.feParameters.discPoisson = 0.1 + 0.2;
+    ProjectLoadInfo info;
+    const Project back = projectFromJson(projectToJson(p), "calibrated.spinelab", {}, &info);
+    EXPECT_EQ(back.feParameters, p.feParameters); // bit for bit
+    EXPECT_FALSE(info.parametersFromDataFiles);
+
+    // Its solves use it: the T8-T9 disc beams are stiffer than with the defaults.
+    const SpineCase c = caseForSolve(back, 0);
+    ASSERT_TRUE(c.parameters.has_value());
+    EXPECT_EQ(*c.parameters, p.feParameters);
+    SpineCase withDefaults = c;
+    withDefaults.parameters.reset();
+    const SpineFeModel calibrated = buildCaseModel(c);
+    const SpineFeModel standard = buildCaseModel(withDefaults);
+    ASSERT_EQ(calibrated.spec.beams.size(), standard.spec.beams.size());
+    int stiffer = 0;
+    for (std::size_t i = 0; i < calibrated.spec.beams.size(); ++i) {
+        const std::string& name = calibrated.spec.beams[i].name; // a disc's beams: "T8-T9/k"
+        if (name.rfind("T8-T9/", 0) == 0) {
+            stiffer += calibrated.spec.beams[i].E > standard.spec.beams[i].E * 1.5 ? 1 : 0;
+        } else if (name.find('/') != std::string::npos) {
+            EXPECT_EQ(calibrated.spec.beams[i].E, standard.spec.beams[i].E) << name;
+        }
+    }
+    EXPECT_GT(stiffer, 0);
+}
+
+TEST(ProjectFeParameters, AProjectWithoutParametersTakesTheDataFilesAndBadValuesAreRefused) {
+    Project p = defaultProject();
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(projectToJson(p));
+    ASSERT_TRUE(j.contains("fe_parameters"));
+    j.erase("fe_parameters");
+    ProjectLoadInfo info;
+    const Project old = projectFromJson(j.dump(2), "old.spinelab", {}, &info);
+    EXPECT_TRUE(info.parametersFromDataFiles);
+    EXPECT_EQ(old.feParameters, SpineFeParameters::loadDefault());
+
+    const std::string text = projectToJson(p);
+    auto refused = [&](const std::string& from, const std::string& to, const std::string& field) {
+        std::string bad = text;
+        const auto at = bad.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        bad.replace(at, from.size(), to);
+        try {
+            projectFromJson(bad, "bad.spinelab", {});
+            ADD_FAILURE() << "accepted " << to;
+        } catch (const ProjectFileError& e) {
+            EXPECT_NE(std::string(e.what()).find("bad.spinelab: " + field), std::string::npos)
+                << e.what();
+        }
+    };
+    refused("\"disc_poisson_ratio\": ", "\"disc_poisson_ratio\": 0.7, \"x\": ", "fe_parameters.x");
+    refused("\"flexion_extension_Nm_per_rad\": ", "\"flexion_extension_Nm_per_rad\": -",
+            "fe_parameters.discs.C1-C2.flexion_extension_Nm_per_rad");
+    refused("\"elements_per_disc\": 28", "\"elements_per_disc\": 0.5",
+            "fe_parameters.elements_per_disc");
+    refused("\"content_fnv1a64\": \"", "\"content_fnv1a64\": \"z",
+            "fe_parameters.sources[0].content_fnv1a64");
+}
+
 } // namespace
 } // namespace spine::engine

@@ -11,21 +11,23 @@ cmake_minimum_required(VERSION 3.25)
 
 # Folder -> the project folders its files may include (itself included). The order is the floors',
 # bottom first.
-set(allowed_engine/anatomy engine/anatomy)
-set(allowed_engine/fe engine/fe)
-set(allowed_engine/geometry engine/anatomy engine/geometry)
-set(allowed_engine/cases engine/anatomy engine/fe engine/cases)
-set(allowed_engine/io engine/anatomy engine/geometry engine/io)
+set(allowed_engine/document engine/document)
+set(allowed_engine/anatomy engine/document engine/anatomy)
+set(allowed_engine/fe engine/document engine/fe)
+set(allowed_engine/geometry engine/document engine/anatomy engine/geometry)
+set(allowed_engine/cases engine/document engine/anatomy engine/fe engine/cases)
+set(allowed_engine/io engine/document engine/anatomy engine/geometry engine/io)
 set(allowed_engine/project
-    engine/anatomy engine/geometry engine/fe engine/cases engine/io engine/project)
-set(allowed_haptics engine/anatomy engine/geometry engine/fe engine/cases haptics)
+    engine/document engine/anatomy engine/geometry engine/fe engine/cases engine/io engine/project)
+set(allowed_haptics engine/document engine/anatomy engine/geometry engine/fe engine/cases haptics)
 set(allowed_widgets
-    engine/anatomy engine/geometry engine/fe engine/cases engine/io engine/project widgets)
+    engine/document engine/anatomy engine/geometry engine/fe engine/cases engine/io engine/project
+    widgets)
 set(allowed_app
-    engine/anatomy engine/geometry engine/fe engine/cases engine/io engine/project haptics widgets
-    app)
-set(layers engine/anatomy engine/fe engine/geometry engine/cases engine/io engine/project haptics
-    widgets app)
+    engine/document engine/anatomy engine/geometry engine/fe engine/cases engine/io engine/project
+    haptics widgets app)
+set(layers engine/document engine/anatomy engine/fe engine/geometry engine/cases engine/io
+    engine/project haptics widgets app)
 
 # What an include's first path parts name: "engine/fe/x.h" -> engine/fe, "widgets/x.h" -> widgets.
 function(include_folder include out)

@@ -8,6 +8,7 @@ if(rc EQUAL 0)
 endif()
 set(expected
     "engine/anatomy/uses_assimp.h: #include <assimp/scene.h>  (third-party I/O libraries only in engine/io/*.cpp)"
+    "engine/document/uses_anatomy.h: #include \"engine/anatomy/spine_spec.h\"  (engine/document may not include engine/anatomy)"
     "engine/fe/uses_anatomy.h: #include \"engine/anatomy/level.h\"  (engine/fe may not include engine/anatomy)"
     "engine/fe/uses_anatomy.h: #include <QWidget>  (no Qt or VTK in engine/fe)"
     "haptics/uses_widgets.cpp: #include \"widgets/spine_view.h\"  (haptics may not include widgets)"

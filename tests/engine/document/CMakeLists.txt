@@ -1,7 +1,15 @@
-# engine/document and every format written through it. The golden test writes a corpus of
+# engine/document (reader messages, exact decimals, atomic writes) and every format written
+# through it. The golden test writes a corpus of
 # documents (the shipped load cases, the default spine and project, and seeded random spines,
 # cases, radiograph studies, projects and results) and compares each byte for byte with the files
 # in golden/; SPINELAB_WRITE_GOLDEN=<dir> writes the corpus there instead.
+add_executable(spine_document_tests
+    document_test.cpp
+)
+target_link_libraries(spine_document_tests PRIVATE spine::document GTest::gtest_main)
+spinelab_target_defaults(spine_document_tests)
+gtest_discover_tests(spine_document_tests TEST_PREFIX "document." DISCOVERY_TIMEOUT 30)
+
 add_executable(spine_document_golden_tests
     document_golden_test.cpp
 )

@@ -12,7 +12,7 @@ add_library(spine_anatomy STATIC
 )
 add_library(spine::anatomy ALIAS spine_anatomy)
 target_include_directories(spine_anatomy PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spine_anatomy PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(spine_anatomy PUBLIC spine_document Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(spine_anatomy PRIVATE
     SPINELAB_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/data"
     SPINELAB_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/spinelab/data")

@@ -1,6 +1,9 @@
 #include "engine/anatomy/spec_json.h"
 
 #include "engine/anatomy/template_data.h"
+#include "engine/document/atomic_write.h"
+#include "engine/document/document_reader.h"
+#include "engine/document/exact_decimal.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,66 +20,9 @@ namespace spine::engine {
 namespace {
 
 using nlohmann::json;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
-/// How a value is shown in the file: millimetres or degrees (read as v * 1e-3 or v * kDeg).
-enum class Shown { Mm, Deg };
-
-Shown shownOf(const DimensionParameter& p) {
-    return p.unit == DimensionUnit::Length ? Shown::Mm : Shown::Deg;
-}
-double fromShown(Shown unit, double v) {
-    return unit == Shown::Mm ? v * 1e-3 : v * kDeg;
-}
-double toShown(Shown unit, double si) {
-    return unit == Shown::Mm ? si * 1e3 : si / kDeg;
-}
-
-/// Neighbouring doubles tried on each side of the naive conversion.
-constexpr int kExactSearch = 8;
-
-/// The display value whose conversion back is exactly `si`, with the shortest text among those
-/// within kExactSearch doubles of the naive conversion (ties: the nearest); none if no such value.
-std::optional<double> exactShown(Shown unit, double si) {
-    const double naive = toShown(unit, si);
-    std::optional<double> best;
-    std::size_t bestLength = 0;
-    auto consider = [&](double v) {
-        if (!std::isfinite(v) || fromShown(unit, v) != si)
-            return;
-        const std::size_t length = json(v).dump().size();
-        if (!best || length < bestLength) {
-            best = v;
-            bestLength = length;
-        }
-    };
-    consider(naive);
-    double up = naive, down = naive;
-    for (int i = 0; i < kExactSearch; ++i) {
-        up = std::nextafter(up, std::numeric_limits<double>::infinity());
-        down = std::nextafter(down, -std::numeric_limits<double>::infinity());
-        consider(up);
-        consider(down);
-    }
-    return best;
-}
-
-constexpr std::string_view kSiSuffix = "_si";
-
-/// Writes `si` under `key` in mm or degrees such that it reads back exactly; when no display value
-/// does, also writes the SI value under key + "_si".
-void putShown(json& object, const std::string& key, Shown unit, double si) {
-    if (const std::optional<double> v = exactShown(unit, si)) {
-        object[key] = *v;
-    } else {
-        object[key] = toShown(unit, si);
-        object[key + std::string(kSiSuffix)] = si;
-    }
-}
-
-bool endsWithSi(const std::string& key) {
-    return key.size() > kSiSuffix.size() &&
-           std::string_view(key).substr(key.size() - kSiSuffix.size()) == kSiSuffix;
+ShownUnit shownOf(const DimensionParameter& p) {
+    return p.unit == DimensionUnit::Length ? ShownUnit::Mm : ShownUnit::Deg;
 }
 
 /// Dimensions of single special levels (sacrum, pelvis, C2's dens), all lengths, keyed as in
@@ -98,7 +44,7 @@ constexpr SpecialDimension kSpecialDimensions[] = {
 };
 
 /// The member and display unit of a dimension key (per-level or special); false if unknown.
-bool findDimension(const std::string& key, double VertebraDimensions::*& member, Shown& unit) {
+bool findDimension(const std::string& key, double VertebraDimensions::*& member, ShownUnit& unit) {
     if (const DimensionParameter* p = findDimensionParameter(key)) {
         member = p->member;
         unit = shownOf(*p);
@@ -107,52 +53,24 @@ bool findDimension(const std::string& key, double VertebraDimensions::*& member,
     for (const auto& s : kSpecialDimensions)
         if (key == s.key) {
             member = s.member;
-            unit = Shown::Mm;
+            unit = ShownUnit::Mm;
             return true;
         }
     return false;
 }
 
-class Reader {
-public:
-    explicit Reader(std::string origin) : m_origin(std::move(origin)) {}
+[[noreturn]] void raiseSpecError(const std::string& message) {
+    throw SpecFileError(message);
+}
 
-    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-        throw SpecFileError(m_origin + ": " + path + ": " + what);
-    }
-
-    double number(const json& j, const std::string& path) const {
-        if (!j.is_number())
-            fail(path, "expected a number, found " + std::string(j.type_name()));
-        double v = j.get<double>();
-        if (!std::isfinite(v))
-            fail(path, "not a finite number");
-        return v;
-    }
-
-    /// The value of `key` in `object` (shown in mm or degrees), or the exact SI value of key_si
-    /// when the file has one.
-    double shown(const json& object, const std::string& key, Shown unit,
-                 const std::string& path) const {
-        const std::string si = key + std::string(kSiSuffix);
-        if (object.contains(si))
-            return number(object[si], path + std::string(kSiSuffix));
-        return fromShown(unit, number(object[key], path));
-    }
-
-    const json& object(const json& j, const std::string& path) const {
-        if (!j.is_object())
-            fail(path, "expected an object, found " + std::string(j.type_name()));
-        return j;
-    }
-
-private:
-    std::string m_origin;
-};
+DocumentReader specReader(const std::string& origin) {
+    return DocumentReader(origin, "", raiseSpecError, {true, true});
+}
 
 } // namespace
 
-std::string specToJson(const SpineSpec& spec) {
+nlohmann::ordered_json specJson(const SpineSpec& spec) {
+    // Built with sorted keys (the order the files have always had), returned in that order.
     json j;
     j["format"] = "spinelab-spine";
     j["version"] = kSpecJsonVersion;
@@ -160,11 +78,11 @@ std::string specToJson(const SpineSpec& spec) {
                     {"mass_kg", spec.subject.mass},
                     {"sex", spec.subject.sex == Sex::Male ? "male" : "female"}};
     json sagittal = json::object();
-    putShown(sagittal, "cervical_lordosis", Shown::Deg, spec.sagittal.cervicalLordosis);
-    putShown(sagittal, "thoracic_kyphosis", Shown::Deg, spec.sagittal.thoracicKyphosis);
-    putShown(sagittal, "lumbar_lordosis", Shown::Deg, spec.sagittal.lumbarLordosis);
-    putShown(sagittal, "pelvic_incidence", Shown::Deg, spec.sagittal.pelvicIncidence);
-    putShown(sagittal, "pelvic_tilt", Shown::Deg, spec.sagittal.pelvicTilt);
+    putShown(sagittal, "cervical_lordosis", ShownUnit::Deg, spec.sagittal.cervicalLordosis);
+    putShown(sagittal, "thoracic_kyphosis", ShownUnit::Deg, spec.sagittal.thoracicKyphosis);
+    putShown(sagittal, "lumbar_lordosis", ShownUnit::Deg, spec.sagittal.lumbarLordosis);
+    putShown(sagittal, "pelvic_incidence", ShownUnit::Deg, spec.sagittal.pelvicIncidence);
+    putShown(sagittal, "pelvic_tilt", ShownUnit::Deg, spec.sagittal.pelvicTilt);
     j["sagittal_deg"] = sagittal;
     json curves = json::array();
     for (const auto& c : spec.coronalCurves) {
@@ -173,8 +91,8 @@ std::string specToJson(const SpineSpec& spec) {
                       {"lower_end", c.lowerEnd},
                       {"convexity", c.convexity == CurveSide::Right ? "right" : "left"},
                       {"body_wedge_share", c.bodyWedgeShare}};
-        putShown(curve, "cobb_deg", Shown::Deg, c.cobb);
-        putShown(curve, "apical_rotation_deg", Shown::Deg, c.apicalRotation);
+        putShown(curve, "cobb_deg", ShownUnit::Deg, c.cobb);
+        putShown(curve, "apical_rotation_deg", ShownUnit::Deg, c.apicalRotation);
         curves.push_back(curve);
     }
     j["coronal_curves"] = curves;
@@ -189,26 +107,35 @@ std::string specToJson(const SpineSpec& spec) {
         }
         for (const auto& sd : kSpecialDimensions)
             if (level.dims.*(sd.member) != 0)
-                putShown(dims, sd.key, Shown::Mm, level.dims.*(sd.member));
+                putShown(dims, sd.key, ShownUnit::Mm, level.dims.*(sd.member));
         json l = {{"dimensions", dims}};
-        putShown(l, "disc_height_below_mm", Shown::Mm, level.discHeightBelow);
+        putShown(l, "disc_height_below_mm", ShownUnit::Mm, level.discHeightBelow);
         l["disc_share_below"] = level.discShareBelow;
         l["mass_kg"] = level.mass;
         l["inertia_kg_m2"] = {level.inertia.x(), level.inertia.y(), level.inertia.z()};
         levels[level.name] = l;
     }
     j["levels"] = levels;
-    return j.dump(2) + "\n";
+    return nlohmann::ordered_json(j);
+}
+
+std::string specToJson(const SpineSpec& spec) {
+    return specJson(spec).dump(2) + "\n";
 }
 
 SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std::string& origin) {
-    Reader r(origin);
     json j;
     try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
+        j = parseJson(text);
+    } catch (const JsonSyntaxError& e) {
         throw SpecFileError(origin + ": not valid JSON (" + e.what() + ")");
     }
+    return specFromDocument(j, base, origin);
+}
+
+SpineSpec specFromDocument(const nlohmann::json& j, const SpineSpec& base,
+                           const std::string& origin) {
+    const DocumentReader r = specReader(origin);
     r.object(j, "document");
     if (!j.contains("format") || j["format"] != "spinelab-spine")
         r.fail("format", "missing or not \"spinelab-spine\"; this is not a SpineLab spine file");
@@ -247,10 +174,11 @@ SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std
             {"lumbar_lordosis", &SagittalProfile::lumbarLordosis},
             {"pelvic_incidence", &SagittalProfile::pelvicIncidence},
             {"pelvic_tilt", &SagittalProfile::pelvicTilt}};
-        for (const auto& [key, member] : fields)
-            if (s.contains(key) || s.contains(key + std::string(kSiSuffix)))
-                spec.sagittal.*member =
-                    r.shown(s, key, Shown::Deg, std::string("sagittal_deg.") + key);
+        for (const auto& [key, member] : fields) {
+            r.requireShownBesideSi(s, key, "sagittal_deg");
+            if (s.contains(key))
+                spec.sagittal.*member = r.shown(s, key, ShownUnit::Deg, "sagittal_deg");
+        }
     }
     if (j.contains("coronal_curves")) {
         const json& curves = j["coronal_curves"];
@@ -274,7 +202,7 @@ SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std
             curve.lowerEnd = level("lower_end");
             if (!c.contains("cobb_deg"))
                 r.fail(path + ".cobb_deg", "missing");
-            curve.cobb = r.shown(c, "cobb_deg", Shown::Deg, path + ".cobb_deg");
+            curve.cobb = r.shown(c, "cobb_deg", ShownUnit::Deg, path);
             if (c.contains("convexity")) {
                 if (c["convexity"] == "right")
                     curve.convexity = CurveSide::Right;
@@ -283,9 +211,9 @@ SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std
                 else
                     r.fail(path + ".convexity", "must be \"right\" or \"left\"");
             }
+            r.requireShownBesideSi(c, "apical_rotation_deg", path);
             if (c.contains("apical_rotation_deg"))
-                curve.apicalRotation =
-                    r.shown(c, "apical_rotation_deg", Shown::Deg, path + ".apical_rotation_deg");
+                curve.apicalRotation = r.shown(c, "apical_rotation_deg", ShownUnit::Deg, path);
             if (c.contains("body_wedge_share"))
                 curve.bodyWedgeShare = r.number(c["body_wedge_share"], path + ".body_wedge_share");
             spec.coronalCurves.push_back(curve);
@@ -303,23 +231,24 @@ SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std
             if (l.contains("dimensions")) {
                 const json& d = r.object(l["dimensions"], path + ".dimensions");
                 for (auto dit = d.begin(); dit != d.end(); ++dit) {
+                    const std::string field = path + ".dimensions";
                     std::string key = dit.key();
-                    const bool si = endsWithSi(key);
+                    const bool si = isSiKey(key);
                     if (si)
                         key.resize(key.size() - kSiSuffix.size());
-                    else if (d.contains(key + std::string(kSiSuffix)))
-                        continue; // the exact SI value wins
                     double VertebraDimensions::*member = nullptr;
-                    Shown unit = Shown::Mm;
+                    ShownUnit unit = ShownUnit::Mm;
                     if (!findDimension(key, member, unit))
-                        r.fail(path + ".dimensions." + dit.key(), "unknown dimension");
-                    const double v = r.number(dit.value(), path + ".dimensions." + dit.key());
-                    level.dims.*member = si ? v : fromShown(unit, v);
+                        r.fail(field + "." + dit.key(), "unknown dimension");
+                    if (si)
+                        r.requireShownBesideSi(d, key, field); // read with its shown key
+                    else
+                        level.dims.*member = r.shown(d, key, unit, field);
                 }
             }
+            r.requireShownBesideSi(l, "disc_height_below_mm", path);
             if (l.contains("disc_height_below_mm"))
-                level.discHeightBelow =
-                    r.shown(l, "disc_height_below_mm", Shown::Mm, path + ".disc_height_below_mm");
+                level.discHeightBelow = r.shown(l, "disc_height_below_mm", ShownUnit::Mm, path);
             if (l.contains("disc_share_below"))
                 level.discShareBelow = r.number(l["disc_share_below"], path + ".disc_share_below");
             if (l.contains("mass_kg"))
@@ -351,21 +280,18 @@ SpineSpec loadSpecJson(const std::filesystem::path& file) {
 }
 
 void saveSpecJson(const std::filesystem::path& file, const SpineSpec& spec) {
-    const std::filesystem::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw SpecFileError("cannot write " + tmp.string());
-        out << specToJson(spec);
-        out.flush();
-        if (!out)
-            throw SpecFileError("cannot write " + tmp.string() + " (disk full?)");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::filesystem::remove(tmp);
-        throw SpecFileError("cannot replace " + file.string() + ": " + ec.message());
+    try {
+        writeFileAtomically(file, specToJson(spec));
+    } catch (const AtomicWriteError& e) {
+        switch (e.stage()) {
+        case AtomicWriteError::Stage::Create:
+            throw SpecFileError("cannot write " + e.temporary().string());
+        case AtomicWriteError::Stage::Write:
+            throw SpecFileError("cannot write " + e.temporary().string() + " (disk full?)");
+        case AtomicWriteError::Stage::Replace:
+            break;
+        }
+        throw SpecFileError("cannot replace " + file.string() + ": " + e.reason());
     }
 }
 

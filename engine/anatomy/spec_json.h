@@ -15,16 +15,14 @@
 //                 "C2": { "dimensions": { ..., "dens_height": 17.8 } },
 //                 "Sacrum": { "dimensions": { "sacrum_length": 103.3, ... } }, "Pelvis": ... } }
 //
-// Exact round trip. specFromJson(specToJson(s), b) reproduces every double of s bit for bit. Values
+// Exact round trip. specFromJson(specJson(s), b) reproduces every double of s bit for bit. Values
 // kept in SI (height, masses, inertias, shares) are written as the shortest decimal that reads back
-// to the same double. A value shown in mm or degrees is read as v * 1e-3 (mm) or v * (pi / 180)
-// (degrees), exactly as older files were; the writer therefore searches, starting at x * 1e3 or
-// x * 180 / pi and walking outwards over neighbouring doubles (std::nextafter), for the display
-// value whose conversion gives exactly x, and writes that value's shortest decimal. When no double
-// converts to x exactly (the conversion can skip values), the nearest display value is written as
-// usual for the reader's eye and the exact SI value beside it under the same key with the suffix
-// "_si" (e.g. "pedicle_width": 11.1, "pedicle_width_si": 0.0111); a "_si" key, when present, wins.
-// Files without "_si" keys (all files of earlier versions) read as before.
+// to the same double; values shown in mm or degrees follow the exact-decimal rule of
+// engine/document/exact_decimal.h (the shortest shown value whose conversion v * 1e-3 or
+// v * (pi / 180) gives the SI value exactly, else the SI value beside it under key + "_si", e.g.
+// "pedicle_width": 11.1, "pedicle_width_si": 0.0111; a "_si" key wins, must agree with its shown
+// key and needs it). Files without "_si" keys (all files of earlier versions) read as before.
+// Keys are written in sorted order.
 //
 // Levels: C1..L5 carry the 18 per-level dimensions; the Sacrum and Pelvis entries and C2's dens
 // carry the special dimensions of pelvis_sacrum.csv (mm). Masses and inertias default to the base
@@ -32,6 +30,8 @@
 #pragma once
 
 #include "engine/anatomy/spine_spec.h"
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <stdexcept>
@@ -47,12 +47,20 @@ public:
 
 inline constexpr int kSpecJsonVersion = 1;
 
-/// Serialises the whole spec (every level, every dimension) as JSON text.
+/// The whole spec (every level, every dimension) as a JSON document.
+nlohmann::ordered_json specJson(const SpineSpec& spec);
+
+/// specJson as text (indent 2, a final newline): the bytes saveSpecJson writes.
 std::string specToJson(const SpineSpec& spec);
 
 /// Applies a JSON document (text) on top of `base`. Throws SpecFileError naming `origin` and the
 /// field.
 SpineSpec specFromJson(const std::string& text, const SpineSpec& base, const std::string& origin);
+
+/// Applies a parsed JSON document on top of `base`. Throws SpecFileError naming `origin` and the
+/// field.
+SpineSpec specFromDocument(const nlohmann::json& document, const SpineSpec& base,
+                           const std::string& origin);
 
 /// Reads a spec file on top of `base`. Throws SpecFileError.
 SpineSpec loadSpecJson(const std::filesystem::path& file, const SpineSpec& base);
@@ -60,8 +68,9 @@ SpineSpec loadSpecJson(const std::filesystem::path& file, const SpineSpec& base)
 /// Reads a spec file on top of the default template. Throws SpecFileError or DataError.
 SpineSpec loadSpecJson(const std::filesystem::path& file);
 
-/// Writes atomically (temporary file, then rename): an existing file is replaced only once the new
-/// one is complete. Throws SpecFileError.
+/// Writes atomically (engine/document/atomic_write.h: a unique temporary in the same directory,
+/// then rename): an existing file is replaced only once the new one is complete. Throws
+/// SpecFileError.
 void saveSpecJson(const std::filesystem::path& file, const SpineSpec& spec);
 
 } // namespace spine::engine

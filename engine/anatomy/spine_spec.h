@@ -18,6 +18,8 @@ struct SubjectSpec {
     double height = 1.78; ///< m (the chapter's 1.78 m / 70 kg median subject)
     double mass = 70.0;   ///< kg
     Sex sex = Sex::Male;
+
+    bool operator==(const SubjectSpec&) const = default;
 };
 
 /// Sagittal alignment targets, as Cobb angles between endplates (radians).
@@ -29,6 +31,8 @@ struct SagittalProfile {
     double pelvicIncidence = 0;  ///< PI
     double pelvicTilt = 0;       ///< PT; sacral slope SS = PI - PT
     double sacralSlope() const { return pelvicIncidence - pelvicTilt; }
+
+    bool operator==(const SagittalProfile&) const = default;
 };
 
 /// One level of the template (a vertebra, the sacrum or the pelvis).
@@ -44,6 +48,8 @@ struct CoronalCurve {
     CurveSide convexity = CurveSide::Right;
     double apicalRotation = 0; ///< rad, >= 0: axial rotation of the apex towards the convexity
     double bodyWedgeShare = 0; ///< share of the Cobb angle taken by vertebral body wedging [0, 1)
+
+    bool operator==(const CoronalCurve&) const = default;
 };
 
 /// For the Sacrum and Pelvis levels, `dims` holds the S1 endplate and the special sacrum/pelvis
@@ -57,6 +63,8 @@ struct LevelSpec {
         Eigen::Vector3d::Zero(); ///< kg m^2, principal, about body axes X, Y, Z
     double discHeightBelow = 0;  ///< m, mid-height of the disc below (0: no disc)
     double discShareBelow = 0;   ///< share of its region's sagittal curve taken by that disc
+
+    bool operator==(const LevelSpec&) const = default;
 };
 
 /// The editable whole-spine specification.
@@ -70,6 +78,9 @@ struct SpineSpec {
     /// Index of a level by name, or -1.
     int indexOf(std::string_view name) const;
     const LevelSpec& level(std::string_view name) const; ///< throws std::out_of_range
+
+    /// Every value equal (the whole document: what specToJson writes).
+    bool operator==(const SpineSpec&) const = default;
 };
 
 } // namespace spine::engine

@@ -42,6 +42,8 @@ struct VertebraDimensions {
     double meanBodyHeight() const { return 0.5 * (bodyHeightAnterior + bodyHeightPosterior); }
     double meanEndplateDepth() const { return 0.5 * (endplateDepthUpper + endplateDepthLower); }
     double meanEndplateWidth() const { return 0.5 * (endplateWidthUpper + endplateWidthLower); }
+
+    bool operator==(const VertebraDimensions&) const = default;
 };
 
 enum class DimensionUnit { Length, Angle };

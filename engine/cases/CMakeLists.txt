@@ -11,6 +11,6 @@ add_library(spine_cases STATIC
 )
 add_library(spine::cases ALIAS spine_cases)
 target_include_directories(spine_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spine_cases PUBLIC spine_fe spine_anatomy Eigen3::Eigen
-    PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(spine_cases PUBLIC spine_fe spine_anatomy spine_document Eigen3::Eigen
+    nlohmann_json::nlohmann_json)
 spinelab_target_defaults(spine_cases)

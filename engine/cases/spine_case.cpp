@@ -3,6 +3,8 @@
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/document/document_reader.h"
+#include "engine/document/exact_decimal.h"
 #include "engine/fe/fe_explicit_integrator.h"
 #include "engine/fe/fe_implicit_integrator.h"
 #include "engine/fe/fe_model.h"
@@ -11,12 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -26,135 +26,24 @@ namespace {
 using Json = nlohmann::json;
 using Eigen::Vector3d;
 
-constexpr double kMm = 1e-3;
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 const char* const kDofKeys[6] = {"x", "y", "z", "rx", "ry", "rz"};
 const char* const kDofValueKeys[6] = {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"};
 
-class Reader {
+[[noreturn]] void raiseCaseError(const std::string& message) {
+    throw CaseFileError(message);
+}
+
+/// The case reader: a document reader that also knows whether the semantic checks apply.
+class Reader : public DocumentReader {
 public:
     explicit Reader(std::string origin, std::string prefix = {}, bool lenient = false)
-        : m_origin(std::move(origin)), m_prefix(std::move(prefix)), m_lenient(lenient) {}
-
-    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw CaseFileError(m_origin + ": " + m_prefix + field + ": " + what);
+        : DocumentReader(std::move(origin), std::move(prefix), raiseCaseError), m_lenient(lenient) {
     }
+
     /// A project case object: semantic checks left to validateCase.
     bool lenient() const { return m_lenient; }
-    const std::string& prefix() const { return m_prefix; }
-
-    /// A value shown in a unit (`factor` converts it to SI), with the exact SI value under
-    /// key + "_si" when present (it must agree with the shown value).
-    double unitNumber(const Json& parent, const std::string& key, double factor,
-                      const std::string& fieldBase) const {
-        const std::string f = join(fieldBase, key);
-        const double shown = number(parent[key], f);
-        const std::string siKey = key + "_si";
-        if (!parent.contains(siKey)) {
-            return shown * factor;
-        }
-        const double si = number(parent[siKey], join(fieldBase, siKey));
-        checkAgree(si, shown * factor, join(fieldBase, siKey), key);
-        return si;
-    }
-    Vector3d unitVector3(const Json& parent, const std::string& key, double factor,
-                         const std::string& fieldBase) const {
-        const std::string f = join(fieldBase, key);
-        const Vector3d shown = vector3(parent[key], f) * factor;
-        const std::string siKey = key + "_si";
-        if (!parent.contains(siKey)) {
-            return shown;
-        }
-        const Vector3d si = vector3(parent[siKey], join(fieldBase, siKey));
-        for (int k = 0; k < 3; ++k) {
-            checkAgree(si(k), shown(k), join(fieldBase, siKey) + "[" + std::to_string(k) + "]",
-                       key);
-        }
-        return si;
-    }
-    void checkAgree(double si, double converted, const std::string& field,
-                    const std::string& key) const {
-        if (std::abs(si - converted) > 1e-12 * std::max(std::abs(si), std::abs(converted))) {
-            fail(field, "disagrees with \"" + key +
-                            "\" (the exact SI value written beside it; edit both or remove "
-                            "this key)");
-        }
-    }
-
-    void allowKeys(const Json& j, const std::string& field,
-                   std::initializer_list<const char*> keys) const {
-        if (!j.is_object()) {
-            fail(field, "expected an object");
-        }
-        for (auto it = j.begin(); it != j.end(); ++it) {
-            if (std::find_if(keys.begin(), keys.end(),
-                             [&](const char* k) { return it.key() == k; }) == keys.end()) {
-                std::string known;
-                for (const char* k : keys) {
-                    known += (known.empty() ? "" : ", ") + std::string(k);
-                }
-                fail(join(field, it.key()), "unknown key (known: " + known + ")");
-            }
-        }
-    }
-
-    static std::string join(const std::string& field, const std::string& key) {
-        return field.empty() ? key : field + "." + key;
-    }
-
-    double number(const Json& j, const std::string& field) const {
-        if (!j.is_number()) {
-            fail(field, "expected a number");
-        }
-        const double v = j.get<double>();
-        if (!std::isfinite(v)) {
-            fail(field, "not a finite number");
-        }
-        return v;
-    }
-    double positive(const Json& j, const std::string& field) const {
-        const double v = number(j, field);
-        if (!(v > 0)) {
-            fail(field, "must be > 0");
-        }
-        return v;
-    }
-    int integer(const Json& j, const std::string& field, int lo, int hi) const {
-        const double v = number(j, field);
-        if (v != std::floor(v) || v < lo || v > hi) {
-            fail(field,
-                 "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-        }
-        return static_cast<int>(v);
-    }
-    bool boolean(const Json& j, const std::string& field) const {
-        if (!j.is_boolean()) {
-            fail(field, "expected true or false");
-        }
-        return j.get<bool>();
-    }
-    std::string string(const Json& j, const std::string& field) const {
-        if (!j.is_string()) {
-            fail(field, "expected a string");
-        }
-        return j.get<std::string>();
-    }
-    Vector3d vector3(const Json& j, const std::string& field) const {
-        if (!j.is_array() || j.size() != 3) {
-            fail(field, "expected an array of 3 numbers");
-        }
-        Vector3d v;
-        for (int k = 0; k < 3; ++k) {
-            v(k) = number(j[static_cast<std::size_t>(k)], field + "[" + std::to_string(k) + "]");
-        }
-        return v;
-    }
-    const std::string& origin() const { return m_origin; }
 
 private:
-    std::string m_origin;
-    std::string m_prefix;
     bool m_lenient = false;
 };
 
@@ -189,7 +78,7 @@ void parseSpine(const Reader& r, const Json& j, const std::filesystem::path& bas
             o["format"] = "spinelab-spine";
         }
         try {
-            c.spine = specFromJson(o.dump(), c.spine, r.origin() + ": spine.overrides");
+            c.spine = specFromDocument(o, c.spine, r.origin() + ": spine.overrides");
         } catch (const std::exception& e) {
             throw CaseFileError(e.what());
         }
@@ -379,11 +268,7 @@ void parseConstraints(const Reader& r, const Json& j, SpineCase& c) {
                         {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg", "x_mm_si", "y_mm_si",
                          "z_mm_si", "rx_deg_si", "ry_deg_si", "rz_deg_si"});
             for (int q = 0; q < 6; ++q) {
-                const std::string si = std::string(kDofValueKeys[q]) + "_si";
-                if (v.contains(si) && !v.contains(kDofValueKeys[q])) {
-                    r.fail(f + ".values." + si,
-                           std::string("given without \"") + kDofValueKeys[q] + "\"");
-                }
+                r.requireShownBesideSi(v, kDofValueKeys[q], f + ".values");
             }
             for (int q = 0; q < 6; ++q) {
                 if (!v.contains(kDofValueKeys[q])) {
@@ -393,8 +278,8 @@ void parseConstraints(const Reader& r, const Json& j, SpineCase& c) {
                 if (!k.fixed[static_cast<std::size_t>(q)]) {
                     r.fail(fq, std::string("the DOF \"") + kDofKeys[q] + "\" is not in \"fixed\"");
                 }
-                k.value[static_cast<std::size_t>(q)] =
-                    r.unitNumber(v, kDofValueKeys[q], q < 3 ? kMm : kDeg, f + ".values");
+                k.value[static_cast<std::size_t>(q)] = r.shown(
+                    v, kDofValueKeys[q], q < 3 ? ShownUnit::Mm : ShownUnit::Deg, f + ".values");
             }
             const bool rotValue = k.value[3] != 0 || k.value[4] != 0 || k.value[5] != 0;
             if (rotValue && !(k.fixed[3] && k.fixed[4] && k.fixed[5]) && !r.lenient()) {
@@ -449,10 +334,9 @@ void parseLoads(const Reader& r, const Json& j, SpineCase& c) {
             if (l.contains("point")) {
                 d.point = parsePoint(r, l["point"], f + ".point");
             }
+            r.requireShownBesideSi(l, "offset_mm", f);
             if (l.contains("offset_mm")) {
-                d.offset = r.unitVector3(l, "offset_mm", kMm, f);
-            } else if (l.contains("offset_mm_si")) {
-                r.fail(f + ".offset_mm_si", "given without \"offset_mm\"");
+                d.offset = r.shownVector3(l, "offset_mm", ShownUnit::Mm, f);
             }
         } else if (type == "moment") {
             r.allowKeys(l, f, {"type", "level", "moment_Nm", "follower"});
@@ -545,8 +429,8 @@ SpineCase parseSpineCase(const std::string& text, const std::string& origin,
     const Reader r(origin);
     Json j;
     try {
-        j = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+        j = parseJson(text);
+    } catch (const JsonSyntaxError& e) {
         throw CaseFileError(origin + ": not valid JSON: " + e.what());
     }
     r.allowKeys(j, "",
@@ -572,17 +456,22 @@ SpineCase parseSpineCase(const std::string& text, const std::string& origin,
 
 SpineCase parseProjectCase(const std::string& objectText, const std::string& origin,
                            const std::string& fieldPrefix, const SpineSpec& spine) {
+    Json j;
+    try {
+        j = parseJson(objectText);
+    } catch (const JsonSyntaxError& e) {
+        throw CaseFileError(origin + ": " + fieldPrefix + ": not valid JSON: " + e.what());
+    }
+    return parseProjectCase(j, origin, fieldPrefix, spine);
+}
+
+SpineCase parseProjectCase(const nlohmann::json& j, const std::string& origin,
+                           const std::string& fieldPrefix, const SpineSpec& spine) {
     std::string prefix = fieldPrefix;
     if (!prefix.empty() && prefix.back() != '.') {
         prefix += '.';
     }
     const Reader r(origin, prefix, true);
-    Json j;
-    try {
-        j = Json::parse(objectText);
-    } catch (const Json::parse_error& e) {
-        throw CaseFileError(origin + ": " + fieldPrefix + ": not valid JSON: " + e.what());
-    }
     if (!j.is_object()) {
         throw CaseFileError(origin + ": " + fieldPrefix + ": expected an object (a load case)");
     }
@@ -855,68 +744,13 @@ namespace {
 
 using OJson = nlohmann::ordered_json;
 
-std::size_t shortestLength(double y) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, y);
-    return static_cast<std::size_t>(r.ptr - buf);
-}
-
-/// The shown value v (in the unit that `factor` converts to SI) with v * factor == x exactly,
-/// the one with the shortest decimal; nullopt if no double converts to x.
-std::optional<double> exactShown(double x, double factor) {
-    if (x == 0 || !std::isfinite(x)) {
-        return x;
-    }
-    const double y0 = x / factor;
-    std::optional<double> best;
-    std::size_t bestLength = 0;
-    for (int dir : {+1, -1}) {
-        double y = y0;
-        for (int k = 0; k < 16; ++k) {
-            if (y * factor == x) {
-                const std::size_t len = shortestLength(y);
-                if (!best || len < bestLength) {
-                    best = y;
-                    bestLength = len;
-                }
-            }
-            y = std::nextafter(y, dir > 0 ? std::numeric_limits<double>::infinity()
-                                          : -std::numeric_limits<double>::infinity());
-        }
-    }
-    return best;
-}
-
-/// Writes obj[key] = x shown in the unit (and obj[key + "_si"] = x if no shown value is exact).
-void putShown(OJson& obj, const std::string& key, double x, double factor) {
-    const std::optional<double> y = exactShown(x, factor);
-    obj[key] = y ? *y : x / factor;
-    if (!y) {
-        obj[key + "_si"] = x;
-    }
-}
-
-void putShown(OJson& obj, const std::string& key, const Vector3d& x, double factor) {
-    OJson shown = OJson::array();
-    bool exact = true;
-    for (int k = 0; k < 3; ++k) {
-        const std::optional<double> y = exactShown(x(k), factor);
-        exact = exact && y.has_value();
-        shown.push_back(y ? *y : x(k) / factor);
-    }
-    obj[key] = shown;
-    if (!exact) {
-        obj[key + "_si"] = OJson::array({x.x(), x.y(), x.z()});
-    }
-}
-
 OJson vec3(const Vector3d& v) {
     return OJson::array({v.x(), v.y(), v.z()});
 }
 
 } // namespace
 
-std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
+nlohmann::ordered_json caseJson(const SpineCase& c, CaseJsonForm form) {
     const bool file = form == CaseJsonForm::File;
     OJson j;
     if (file) {
@@ -926,7 +760,7 @@ std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
     j["name"] = c.name;
     j["description"] = c.description;
     if (file) {
-        j["spine"] = {{"overrides", OJson::parse(specToJson(c.spine))}};
+        j["spine"] = {{"overrides", specJson(c.spine)}};
     }
     j["model"] = {{"top_level", c.model.topLevel},
                   {"elements_per_disc", c.model.elementsPerDisc},
@@ -975,7 +809,8 @@ std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
         for (int q = 0; q < 6; ++q) {
             const auto i = static_cast<std::size_t>(q);
             if (k.fixed[i] && k.value[i] != 0) {
-                putShown(values, kDofValueKeys[q], k.value[i], q < 3 ? kMm : kDeg);
+                putShown(values, kDofValueKeys[q], q < 3 ? ShownUnit::Mm : ShownUnit::Deg,
+                         k.value[i]);
             }
         }
         if (!values.empty()) {
@@ -993,7 +828,7 @@ std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
             o["level"] = l.level;
             o["point"] = l.point == 0 ? std::string("centre") : std::string(1, l.point);
             if (l.offset != Vector3d::Zero()) {
-                putShown(o, "offset_mm", l.offset, kMm);
+                putShown(o, "offset_mm", ShownUnit::Mm, l.offset);
             }
             o["force_N"] = vec3(l.vector);
             o["follower"] = l.follower;
@@ -1020,7 +855,11 @@ std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
     if (!c.outputBasename.empty()) {
         j["output"] = {{"basename", c.outputBasename}};
     }
-    return j.dump(2);
+    return j;
+}
+
+std::string caseToJson(const SpineCase& c, CaseJsonForm form) {
+    return caseJson(c, form).dump(2);
 }
 
 std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
@@ -1034,7 +873,7 @@ std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
     check(a.name == b.name, "name");
     check(a.description == b.description, "description");
     if (compareSpine) {
-        check(specToJson(a.spine) == specToJson(b.spine), "spine");
+        check(a.spine == b.spine, "spine");
     }
     check(a.model.topLevel == b.model.topLevel, "model.top_level");
     check(a.model.elementsPerDisc == b.model.elementsPerDisc, "model.elements_per_disc");
@@ -1088,6 +927,10 @@ std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
     check(a.gravity == b.gravity, "gravity");
     check(a.outputBasename == b.outputBasename, "output.basename");
     return d;
+}
+
+bool operator==(const SpineCase& a, const SpineCase& b) {
+    return caseDifferences(a, b, true).empty();
 }
 
 void renumberCaseFields(SpineCase& c) {

@@ -10,6 +10,7 @@
 #include "engine/fe/fe_solve_report.h"
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <atomic>
@@ -102,15 +103,18 @@ enum class CaseJsonForm {
     InProject,
 };
 
-/// Writes every field of the case so that parsing the text gives the same case back: for
+/// Every field of the case as a JSON document, so that parsing it gives the same case back: for
 /// CaseJsonForm::File parseSpineCase(caseToJson(c), ...) and for CaseJsonForm::InProject
-/// parseProjectCase(caseToJson(c, InProject), ...) reproduce every value bit for bit
-/// (caseDifferences is empty). Values shown in mm or degrees are written as the shortest decimal
-/// whose conversion (v * 1e-3, v * pi/180) gives the SI value back exactly; where no such decimal
-/// exists the exact SI value is written beside it under the key with the suffix "_si" (e.g.
-/// "x_mm": 1.2, "x_mm_si": 0.0012; "offset_mm_si": [...]). Not written: `file`, `origin`, and
-/// the `field` labels (positional, recomputed on reading); fields not used by a load's kind;
-/// values of DOFs that are not fixed.
+/// parseProjectCase(caseJson(c, InProject), ...) reproduce every value bit for bit (the cases
+/// compare equal). Values shown in mm or degrees follow the exact-decimal rule of
+/// engine/document/exact_decimal.h (the shortest decimal whose conversion v * 1e-3, v * pi/180
+/// gives the SI value back exactly, else the exact SI value beside it under the key with the
+/// suffix "_si", e.g. "x_mm": 1.2, "x_mm_si": 0.0012; "offset_mm_si": [...]). Not written:
+/// `file`, `origin`, and the `field` labels (positional, recomputed on reading); fields not used
+/// by a load's kind; values of DOFs that are not fixed.
+nlohmann::ordered_json caseJson(const SpineCase& c, CaseJsonForm form = CaseJsonForm::File);
+
+/// caseJson as text (indent 2, no final newline).
 std::string caseToJson(const SpineCase& c, CaseJsonForm form = CaseJsonForm::File);
 
 /// Parses one case object of a project (written by caseToJson(c, CaseJsonForm::InProject)).
@@ -123,11 +127,18 @@ std::string caseToJson(const SpineCase& c, CaseJsonForm form = CaseJsonForm::Fil
 SpineCase parseProjectCase(const std::string& objectText, const std::string& origin,
                            const std::string& fieldPrefix, const SpineSpec& spine);
 
+/// parseProjectCase of a parsed case object.
+SpineCase parseProjectCase(const nlohmann::json& object, const std::string& origin,
+                           const std::string& fieldPrefix, const SpineSpec& spine);
+
 /// The fields in which two cases differ (empty: the same case), e.g. {"loads[0].vector",
 /// "analysis.dt"}. Ignores `file`, `origin` and the `field` labels; compares `spine` only if
-/// compareSpine (by its JSON text).
+/// compareSpine.
 std::vector<std::string> caseDifferences(const SpineCase& a, const SpineCase& b,
                                          bool compareSpine = false);
+
+/// The same case (caseDifferences(a, b, true) is empty): every value the case file holds.
+bool operator==(const SpineCase& a, const SpineCase& b);
 
 /// Gives every constraint and load its positional `field` label ("boundary_conditions[i]",
 /// "loads[i]"), as parsing does.

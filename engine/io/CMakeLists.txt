@@ -45,6 +45,6 @@ add_library(spine_io_radiograph STATIC
 add_library(spine::io_radiograph ALIAS spine_io_radiograph)
 target_include_directories(spine_io_radiograph SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(spine_io_radiograph
-    PUBLIC spine_anatomy Eigen3::Eigen
-    PRIVATE ${OpenCV_LIBS} gdcmMSFF nlohmann_json::nlohmann_json)
+    PUBLIC spine_anatomy spine_document Eigen3::Eigen nlohmann_json::nlohmann_json
+    PRIVATE ${OpenCV_LIBS} gdcmMSFF)
 spinelab_target_defaults(spine_io_radiograph)

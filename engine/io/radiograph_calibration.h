@@ -26,6 +26,8 @@ struct CalibrationMarker {
     Eigen::Vector2d p0 = Eigen::Vector2d::Zero();
     Eigen::Vector2d p1 = Eigen::Vector2d::Zero();
     double length = 0; ///< m
+
+    bool operator==(const CalibrationMarker&) const = default;
 };
 
 /// Pixel spacing (X, Y in m/pixel) that makes the marker `length` long. The pixel aspect ratio

@@ -17,6 +17,8 @@ struct EndplateLine {
 
     Eigen::Vector2d midpoint() const { return 0.5 * (p0 + p1); }
     double length() const { return (p1 - p0).norm(); }
+
+    bool operator==(const EndplateLine&) const = default;
 };
 
 /// The marks of one vertebra in one view. Either endplate may be missing.
@@ -24,6 +26,8 @@ struct VertebraMarks {
     std::string level;                 ///< template level name, e.g. "T7"
     std::optional<EndplateLine> upper; ///< upper (cranial) endplate
     std::optional<EndplateLine> lower; ///< lower (caudal) endplate
+
+    bool operator==(const VertebraMarks&) const = default;
 };
 
 /// All marks of one radiograph, any order (sorted cranial to caudal where needed).

@@ -1,20 +1,20 @@
 #include "engine/io/radiograph_study.h"
 
 #include "engine/anatomy/measures.h"
+#include "engine/document/document_reader.h"
+#include "engine/document/units.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 namespace spine::engine {
 
 namespace {
 
 using nlohmann::json;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const char* orientationKey(ImageOrientation o) {
     switch (o) {
@@ -79,39 +79,23 @@ json imageToJson(const StudyImage& im) {
     return j;
 }
 
-class Reader {
-public:
-    explicit Reader(std::string origin) : m_origin(std::move(origin)) {}
-    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-        throw StudyFileError(m_origin + ": " + path + ": " + what);
-    }
-    double number(const json& j, const std::string& path) const {
-        if (!j.is_number())
-            fail(path, "expected a number, found " + std::string(j.type_name()));
-        const double v = j.get<double>();
-        if (!std::isfinite(v))
-            fail(path, "not a finite number");
-        return v;
-    }
-    Eigen::Vector2d point(const json& j, const std::string& path) const {
-        if (!j.is_array() || j.size() != 2)
-            fail(path, "expected a pixel position [column, row]");
-        return {number(j[0], path + "[0]"), number(j[1], path + "[1]")};
-    }
-    EndplateLine line(const json& j, const std::string& path) const {
-        if (!j.is_array() || j.size() != 2)
-            fail(path, "expected two corners [[column, row], [column, row]]");
-        return {point(j[0], path + "[0]"), point(j[1], path + "[1]")};
-    }
-    std::string string(const json& j, const std::string& path) const {
-        if (!j.is_string())
-            fail(path, "expected a string");
-        return j.get<std::string>();
-    }
+[[noreturn]] void raiseStudyError(const std::string& message) {
+    throw StudyFileError(message);
+}
 
-private:
-    std::string m_origin;
-};
+using Reader = DocumentReader;
+
+Eigen::Vector2d readPoint(const Reader& r, const json& j, const std::string& path) {
+    if (!j.is_array() || j.size() != 2)
+        r.fail(path, "expected a pixel position [column, row]");
+    return {r.number(j[0], path + "[0]"), r.number(j[1], path + "[1]")};
+}
+
+EndplateLine readLine(const Reader& r, const json& j, const std::string& path) {
+    if (!j.is_array() || j.size() != 2)
+        r.fail(path, "expected two corners [[column, row], [column, row]]");
+    return {readPoint(r, j[0], path + "[0]"), readPoint(r, j[1], path + "[1]")};
+}
 
 StudyImage imageFromJson(const json& j, const Reader& r, const std::string& path, bool coronal) {
     if (!j.is_object())
@@ -141,7 +125,7 @@ StudyImage imageFromJson(const json& j, const Reader& r, const std::string& path
     if (j.contains("height_px"))
         im.height = static_cast<int>(r.number(j["height_px"], path + ".height_px"));
     if (j.contains("pixel_spacing_m")) {
-        const Eigen::Vector2d s = r.point(j["pixel_spacing_m"], path + ".pixel_spacing_m");
+        const Eigen::Vector2d s = readPoint(r, j["pixel_spacing_m"], path + ".pixel_spacing_m");
         if (s.x() < 0 || s.y() < 0)
             r.fail(path + ".pixel_spacing_m", "negative spacing");
         im.pixelSpacingX = s.x();
@@ -166,8 +150,8 @@ StudyImage imageFromJson(const json& j, const Reader& r, const std::string& path
         if (!m.is_object())
             r.fail(path + ".marker", "expected an object");
         CalibrationMarker marker;
-        marker.p0 = r.point(m.value("p0_px", json()), path + ".marker.p0_px");
-        marker.p1 = r.point(m.value("p1_px", json()), path + ".marker.p1_px");
+        marker.p0 = readPoint(r, m.value("p0_px", json()), path + ".marker.p0_px");
+        marker.p1 = readPoint(r, m.value("p1_px", json()), path + ".marker.p1_px");
         marker.length = r.number(m.value("length_m", json()), path + ".marker.length_m");
         im.marker = marker;
     }
@@ -184,9 +168,9 @@ StudyImage imageFromJson(const json& j, const Reader& r, const std::string& path
             if (regionOfLevel(vm.level) == std::nullopt)
                 r.fail(mp + ".level", "unknown level '" + vm.level + "'");
             if (marks[i].contains("upper_px"))
-                vm.upper = r.line(marks[i]["upper_px"], mp + ".upper_px");
+                vm.upper = readLine(r, marks[i]["upper_px"], mp + ".upper_px");
             if (marks[i].contains("lower_px"))
-                vm.lower = r.line(marks[i]["lower_px"], mp + ".lower_px");
+                vm.lower = readLine(r, marks[i]["lower_px"], mp + ".lower_px");
             im.marks.push_back(vm);
         }
     }
@@ -226,23 +210,32 @@ RadiographView studyView(const StudyImage& image, double topRowHeight) {
     return v;
 }
 
+nlohmann::ordered_json radiographStudyJson(const RadiographStudy& study) {
+    // Built with sorted keys (the order the files have always had), returned in that order.
+    const json j = {{"format", "spinelab-radiographs"},
+                    {"version", kRadiographStudyVersion},
+                    {"top_row_height_m", study.topRowHeight},
+                    {"coronal", imageToJson(study.coronal)},
+                    {"sagittal", imageToJson(study.sagittal)}};
+    return nlohmann::ordered_json(j);
+}
+
 std::string radiographStudyToJson(const RadiographStudy& study) {
-    json j = {{"format", "spinelab-radiographs"},
-              {"version", kRadiographStudyVersion},
-              {"top_row_height_m", study.topRowHeight},
-              {"coronal", imageToJson(study.coronal)},
-              {"sagittal", imageToJson(study.sagittal)}};
-    return j.dump(2) + "\n";
+    return radiographStudyJson(study).dump(2) + "\n";
 }
 
 RadiographStudy radiographStudyFromJson(const std::string& text, const std::string& origin) {
     json j;
     try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
+        j = parseJson(text);
+    } catch (const JsonSyntaxError& e) {
         throw StudyFileError(origin + ": not valid JSON (" + e.what() + ")");
     }
-    const Reader r(origin);
+    return radiographStudyFromDocument(j, origin);
+}
+
+RadiographStudy radiographStudyFromDocument(const nlohmann::json& j, const std::string& origin) {
+    const Reader r(origin, "", raiseStudyError, {true, false});
     if (!j.is_object() || j.value("format", std::string()) != "spinelab-radiographs")
         r.fail("format", "missing or not \"spinelab-radiographs\"");
     if (j.contains("version") && r.number(j["version"], "version") > kRadiographStudyVersion)
@@ -266,7 +259,7 @@ FittedSpec specFromFittedSpine(const SpineSpec& current, const SpineAnatomy& fit
     };
     auto degrees = [](double rad) {
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%.1f", rad / kDeg);
+        std::snprintf(buf, sizeof buf, "%.1f", rad / kRadPerDeg);
         return std::string(buf);
     };
     const SagittalMeasures m = measureSagittal(fitted);

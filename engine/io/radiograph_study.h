@@ -9,6 +9,8 @@
 #include "engine/io/radiograph_marks.h"
 #include "engine/io/radiograph_view.h"
 
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,7 @@ struct StudyImage {
     ViewMarks marks;
 
     bool loaded() const { return width > 0 && height > 0; }
+    bool operator==(const StudyImage&) const = default;
     bool calibrated() const { return pixelSpacingX > 0 && pixelSpacingY > 0; }
     ViewPlane plane() const;
 };
@@ -51,6 +54,8 @@ public:
     double topRowHeight = 0.75;
 
     bool empty() const { return coronal.path.empty() && sagittal.path.empty(); }
+    /// Every value equal (what radiographStudyToJson writes).
+    bool operator==(const RadiographStudy&) const = default;
 
 private:
     static StudyImage imageOf(ImageOrientation orientation) {
@@ -72,12 +77,20 @@ public:
 
 inline constexpr int kRadiographStudyVersion = 1;
 
-/// JSON text of a study (an object: embed it in a project under "radiographs").
-/// Lengths in m, pixel positions in image pixels (column, row), exactly round-tripped.
+/// A study as a JSON document (an object: a project embeds it under "radiographs"), keys in
+/// sorted order. Lengths in m, pixel positions in image pixels (column, row), exactly
+/// round-tripped.
+nlohmann::ordered_json radiographStudyJson(const RadiographStudy& study);
+
+/// radiographStudyJson as text (indent 2, a final newline).
 std::string radiographStudyToJson(const RadiographStudy& study);
 
 /// Reads what radiographStudyToJson wrote. Throws StudyFileError naming `origin` and the field.
 RadiographStudy radiographStudyFromJson(const std::string& text, const std::string& origin);
+
+/// radiographStudyFromJson of a parsed document.
+RadiographStudy radiographStudyFromDocument(const nlohmann::json& document,
+                                            const std::string& origin);
 
 /// What a biplanar fit says about the patient.
 struct FittedSpec {

@@ -3,11 +3,12 @@
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/document/atomic_write.h"
+#include "engine/document/document_reader.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -27,37 +28,16 @@ using OJson = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "spinelab-project";
 
-class ProjectReader {
-public:
-    explicit ProjectReader(std::string origin) : m_origin(std::move(origin)) {}
+[[noreturn]] void raiseProjectError(const std::string& message) {
+    throw ProjectFileError(message);
+}
 
-    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw ProjectFileError(m_origin + ": " + field + ": " + what);
-    }
-    void allowKeys(const Json& j, const std::string& field,
-                   std::initializer_list<const char*> keys) const {
-        if (!j.is_object()) {
-            fail(field, "expected an object");
-        }
-        for (auto it = j.begin(); it != j.end(); ++it) {
-            bool ok = false;
-            std::string known;
-            for (const char* k : keys) {
-                ok = ok || it.key() == k;
-                known += (known.empty() ? "" : ", ") + std::string(k);
-            }
-            if (!ok) {
-                fail(field.empty() ? it.key() : field + "." + it.key(),
-                     "unknown key (known: " + known + ")");
-            }
-        }
-    }
-    std::string string(const Json& j, const std::string& field) const {
-        if (!j.is_string()) {
-            fail(field, "expected a string");
-        }
-        return j.get<std::string>();
-    }
+/// The project reader: a document reader with the project's own typed getters.
+class ProjectReader : public DocumentReader {
+public:
+    explicit ProjectReader(std::string origin)
+        : DocumentReader(std::move(origin), "", raiseProjectError) {}
+
     std::string optionalString(const Json& obj, const char* key, const std::string& field) const {
         return obj.contains(key) ? string(obj[key], field + "." + key) : std::string();
     }
@@ -87,15 +67,11 @@ public:
                         "\"spinelab-spine\")");
         }
         try {
-            return specFromJson(j.dump(), base, m_origin + ": " + field);
+            return specFromDocument(j, base, origin() + ": " + field);
         } catch (const SpecFileError& e) {
             throw ProjectFileError(e.what());
         }
     }
-    const std::string& origin() const { return m_origin; }
-
-private:
-    std::string m_origin;
 };
 
 std::string item(const char* field, std::size_t i) {
@@ -111,7 +87,7 @@ SpineSpec templateSpec(const std::string& origin) {
 }
 
 OJson spineJson(const SpineSpec& s) {
-    return OJson::parse(specToJson(s));
+    return specJson(s);
 }
 
 std::string hex64(std::uint64_t v) {
@@ -278,14 +254,14 @@ Project defaultProject() {
     return p;
 }
 
-std::string projectToJson(const Project& project) {
+nlohmann::ordered_json projectJson(const Project& project) {
     OJson j;
     j["format"] = kFormat;
     j["version"] = kProjectVersion;
     j["spine"] = spineJson(project.spine);
     OJson cases = OJson::array();
     for (const SpineCase& c : project.cases) {
-        cases.push_back(OJson::parse(caseToJson(c, CaseJsonForm::InProject)));
+        cases.push_back(caseJson(c, CaseJsonForm::InProject));
     }
     j["cases"] = cases;
     j["active_case"] = project.activeCase;
@@ -309,7 +285,7 @@ std::string projectToJson(const Project& project) {
     }
     j["offline_results"] = results;
     if (!project.radiographs.empty()) {
-        j["radiographs"] = OJson::parse(radiographStudyToJson(project.radiographs));
+        j["radiographs"] = radiographStudyJson(project.radiographs);
     }
     OJson bending = OJson::object();
     const auto putBending = [&](const char* key, const std::optional<double>& v) {
@@ -330,7 +306,11 @@ std::string projectToJson(const Project& project) {
         }
         j["scanned_surfaces"] = scans;
     }
-    return j.dump(2) + "\n";
+    return j;
+}
+
+std::string projectToJson(const Project& project) {
+    return projectJson(project).dump(2) + "\n";
 }
 
 Project projectFromJson(const std::string& text, const std::string& origin, const fs::path& baseDir,
@@ -340,8 +320,8 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
     const ProjectReader r(origin);
     Json j;
     try {
-        j = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+        j = parseJson(text);
+    } catch (const JsonSyntaxError& e) {
         throw ProjectFileError(origin +
                                ": not valid JSON (the file is truncated or corrupt): " + e.what());
     }
@@ -361,7 +341,7 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
         }
         Project p;
         try {
-            p.spine = specFromJson(text, templateSpec(origin), origin);
+            p.spine = specFromDocument(j, templateSpec(origin), origin);
         } catch (const SpecFileError& e) {
             throw ProjectFileError(e.what());
         }
@@ -411,7 +391,7 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
                 r.fail(f, "expected an object (a load case)");
             }
             try {
-                p.cases.push_back(parseProjectCase(cases[i].dump(), origin, f, p.spine));
+                p.cases.push_back(parseProjectCase(cases[i], origin, f, p.spine));
             } catch (const CaseFileError& e) {
                 throw ProjectFileError(e.what());
             }
@@ -468,8 +448,7 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
     }
     if (j.contains("radiographs")) {
         try {
-            p.radiographs =
-                radiographStudyFromJson(j["radiographs"].dump(), origin + ": radiographs");
+            p.radiographs = radiographStudyFromDocument(j["radiographs"], origin + ": radiographs");
         } catch (const StudyFileError& e) {
             throw ProjectFileError(e.what());
         }
@@ -546,34 +525,54 @@ void saveProject(const fs::path& file, const Project& project) {
         throw ProjectFileError("cannot save " + file.string() +
                                ": the project would not read back: " + e.what());
     }
-    static std::atomic<unsigned> counter{0};
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    const fs::path tmp =
-        file.parent_path() / ("." + file.filename().string() + ".tmp-" + std::to_string(stamp) +
-                              "-" + std::to_string(counter.fetch_add(1)));
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            throw ProjectFileError("cannot save " + file.string() + ": cannot create " +
-                                   tmp.string());
-        }
-        out << text;
-        out.flush();
-        if (!out) {
-            out.close();
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw ProjectFileError("cannot save " + file.string() + ": writing " + tmp.string() +
+    try {
+        writeFileAtomically(file, text);
+    } catch (const AtomicWriteError& e) {
+        const std::string tmp = e.temporary().string();
+        switch (e.stage()) {
+        case AtomicWriteError::Stage::Create:
+            throw ProjectFileError("cannot save " + file.string() + ": cannot create " + tmp);
+        case AtomicWriteError::Stage::Write:
+            throw ProjectFileError("cannot save " + file.string() + ": writing " + tmp +
                                    " failed (disk full?)");
+        case AtomicWriteError::Stage::Replace:
+            break;
+        }
+        throw ProjectFileError("cannot save " + file.string() + ": " + e.reason());
+    }
+}
+
+bool operator==(const ProjectSnapshot& a, const ProjectSnapshot& b) {
+    return a.name == b.name && a.created == b.created && a.spine == b.spine;
+}
+
+bool operator==(const RecordedSession& a, const RecordedSession& b) {
+    return a.name == b.name && a.recorded == b.recorded &&
+           a.file.generic_string() == b.file.generic_string();
+}
+
+bool operator==(const OfflineResultRef& a, const OfflineResultRef& b) {
+    return a.name == b.name && a.caseName == b.caseName && a.imported == b.imported &&
+           a.file.generic_string() == b.file.generic_string();
+}
+
+bool operator==(const Project& a, const Project& b) {
+    if (a.cases.size() != b.cases.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < a.cases.size(); ++i) {
+        if (!caseDifferences(a.cases[i], b.cases[i]).empty()) {
+            return false;
         }
     }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec) {
-        std::error_code ignore;
-        fs::remove(tmp, ignore);
-        throw ProjectFileError("cannot save " + file.string() + ": " + ec.message());
-    }
+    const bool sameStudy =
+        a.radiographs.empty() && b.radiographs.empty() ? true : a.radiographs == b.radiographs;
+    return a.spine == b.spine && a.activeCase == b.activeCase && a.snapshots == b.snapshots &&
+           a.sessions == b.sessions && a.offlineResults == b.offlineResults && sameStudy &&
+           a.bending.proximalThoracic == b.bending.proximalThoracic &&
+           a.bending.mainThoracic == b.bending.mainThoracic &&
+           a.bending.thoracolumbarLumbar == b.bending.thoracolumbarLumbar &&
+           a.scannedSurfaces == b.scannedSurfaces;
 }
 
 std::string caseResultsBasename(const SpineCase& c, int index) {

@@ -15,6 +15,8 @@
 #include "engine/io/radiograph_study.h"
 #include "engine/io/scanned_surface.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -92,8 +94,20 @@ Project defaultProject();
 /// constrained horizontally" and the force sweep "increasing forward force on T1" (Fig. 22).
 std::vector<SpineCase> defaultLoadCases();
 
-/// Serialises the project (every value; SI quantities written so that they read back bit-exact).
+/// The project as a JSON document (every value; SI quantities written so that they read back
+/// bit-exact; the spine, cases and radiographs as their own formats write them).
+nlohmann::ordered_json projectJson(const Project& project);
+
+/// projectJson as text (indent 2, a final newline): the bytes saveProject writes.
 std::string projectToJson(const Project& project);
+
+/// The same document: every value projectToJson writes is equal (cases compared by
+/// caseDifferences, without their own spine, which the project's replaces; the radiographs only
+/// when either study is not empty).
+bool operator==(const Project& a, const Project& b);
+bool operator==(const ProjectSnapshot& a, const ProjectSnapshot& b);
+bool operator==(const RecordedSession& a, const RecordedSession& b);
+bool operator==(const OfflineResultRef& a, const OfflineResultRef& b);
 
 /// Reads a project (or an older document, migrated) from JSON text. `origin` names the file in
 /// messages; `baseDir` resolves relative paths. Throws ProjectFileError.
@@ -103,8 +117,9 @@ Project projectFromJson(const std::string& text, const std::string& origin,
 /// Reads a project file. Throws ProjectFileError (never modifies the file).
 Project loadProject(const std::filesystem::path& file, ProjectLoadInfo* info = nullptr);
 
-/// Writes atomically (temporary file in the same directory, then rename): an existing file is
-/// replaced only once the new one is complete. Throws ProjectFileError.
+/// Writes atomically (engine/document/atomic_write.h: a unique temporary in the same directory,
+/// then rename): an existing file is replaced only once the new one is complete. Throws
+/// ProjectFileError.
 void saveProject(const std::filesystem::path& file, const Project& project);
 
 /// The case `index` ready to solve: the project's spine, origin "<project name>: cases[i]".

@@ -462,11 +462,11 @@ SpineCase parseProjectCase(const std::string& objectText, const std::string& ori
     } catch (const JsonSyntaxError& e) {
         throw CaseFileError(origin + ": " + fieldPrefix + ": not valid JSON: " + e.what());
     }
-    return parseProjectCase(j, origin, fieldPrefix, spine);
+    return parseProjectCaseDocument(j, origin, fieldPrefix, spine);
 }
 
-SpineCase parseProjectCase(const nlohmann::json& j, const std::string& origin,
-                           const std::string& fieldPrefix, const SpineSpec& spine) {
+SpineCase parseProjectCaseDocument(const nlohmann::json& j, const std::string& origin,
+                                   const std::string& fieldPrefix, const SpineSpec& spine) {
     std::string prefix = fieldPrefix;
     if (!prefix.empty() && prefix.back() != '.') {
         prefix += '.';

@@ -128,8 +128,8 @@ SpineCase parseProjectCase(const std::string& objectText, const std::string& ori
                            const std::string& fieldPrefix, const SpineSpec& spine);
 
 /// parseProjectCase of a parsed case object.
-SpineCase parseProjectCase(const nlohmann::json& object, const std::string& origin,
-                           const std::string& fieldPrefix, const SpineSpec& spine);
+SpineCase parseProjectCaseDocument(const nlohmann::json& object, const std::string& origin,
+                                   const std::string& fieldPrefix, const SpineSpec& spine);
 
 /// The fields in which two cases differ (empty: the same case), e.g. {"loads[0].vector",
 /// "analysis.dt"}. Ignores `file`, `origin` and the `field` labels; compares `spine` only if

@@ -391,7 +391,7 @@ Project projectFromJson(const std::string& text, const std::string& origin, cons
                 r.fail(f, "expected an object (a load case)");
             }
             try {
-                p.cases.push_back(parseProjectCase(cases[i], origin, f, p.spine));
+                p.cases.push_back(parseProjectCaseDocument(cases[i], origin, f, p.spine));
             } catch (const CaseFileError& e) {
                 throw ProjectFileError(e.what());
             }

@@ -1,6 +1,8 @@
 #include "engine/cases/case_results_io.h"
 
 #include "engine/cases/case_validation.h"
+#include "engine/document/atomic_write.h"
+#include "engine/document/units.h"
 #include "engine/fe/so3.h"
 
 #include <nlohmann/json.hpp>
@@ -8,7 +10,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -19,9 +20,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-constexpr double kToMm = 1e3;
-constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 Json vec(const Vector3d& v, double scale = 1.0) {
     return Json::array({scale * v.x(), scale * v.y(), scale * v.z()});
@@ -49,17 +47,14 @@ bool writeCaseFile(const std::filesystem::path& p, const std::string& text, std:
     if (p.has_parent_path()) {
         std::filesystem::create_directories(p.parent_path(), ec);
     }
-    const std::filesystem::path tmp = p.string() + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f || !(f << text) || !f.flush()) {
+    try {
+        writeFileAtomically(p, text);
+    } catch (const AtomicWriteError& e) {
+        if (e.stage() == AtomicWriteError::Stage::Replace) {
+            err << "cannot write " << p.string() << ": " << e.reason() << '\n';
+        } else {
             err << "cannot write " << p.string() << '\n';
-            return false;
         }
-    }
-    std::filesystem::rename(tmp, p, ec);
-    if (ec) {
-        err << "cannot write " << p.string() << ": " << ec.message() << '\n';
         return false;
     }
     return true;
@@ -277,9 +272,9 @@ std::string resultsToJson(const SpineCase& c, const CaseOutcome& o) {
         Json v = Json::array();
         for (const VertebraResult& x : r.vertebrae) {
             v.push_back({{"level", x.name},
-                         {"position_mm", vec(x.position, kToMm)},
-                         {"translation_mm", vec(x.translation, kToMm)},
-                         {"rotation_deg", vec(x.rotation, kToDeg)},
+                         {"position_mm", vec(x.position, kMmPerM)},
+                         {"translation_mm", vec(x.translation, kMmPerM)},
+                         {"rotation_deg", vec(x.rotation, kDegPerRad)},
                          {"orientation", mat(x.orientation)}});
         }
         fj["vertebrae"] = v;
@@ -322,8 +317,9 @@ std::string resultsToCsv(const CaseOutcome& o) {
     for (const CaseFrame& f : o.frames) {
         for (const VertebraResult& v : f.results.vertebrae) {
             s << f.step << ',' << f.time << ',' << f.loadScale << ',' << v.name;
-            for (const Vector3d& q : {Vector3d(kToMm * v.position), Vector3d(kToMm * v.translation),
-                                      Vector3d(kToDeg * v.rotation)}) {
+            for (const Vector3d& q :
+                 {Vector3d(kMmPerM * v.position), Vector3d(kMmPerM * v.translation),
+                  Vector3d(kDegPerRad * v.rotation)}) {
                 s << ',' << q.x() << ',' << q.y() << ',' << q.z();
             }
             s << '\n';
@@ -403,7 +399,7 @@ std::string sweepToCsv(const SpineCase& c, const CaseOutcome& o,
     for (std::size_t f = 0; f < w.step.size(); ++f) {
         s << w.step[f] << ',' << w.time[f] << ',' << w.loadScale[f] << ',' << w.force[f];
         for (const Vector3d& t : w.translation[f]) {
-            s << ',' << kToMm * t.x() << ',' << kToMm * t.y() << ',' << kToMm * t.z();
+            s << ',' << kMmPerM * t.x() << ',' << kMmPerM * t.y() << ',' << kMmPerM * t.z();
         }
         s << '\n';
     }

@@ -63,12 +63,12 @@ struct CaseOutputPaths {
 };
 CaseOutputPaths caseOutputPaths(const SpineCase& c, const std::filesystem::path& output);
 
-/// Writes every results file of `paths` (each atomically: temporary file, then rename; the
+/// Writes every results file of `paths` (each atomically, engine/document/atomic_write.h; the
 /// directory is created). Returns false after printing "cannot write FILE..." to `err`.
 bool writeCaseResults(const SpineCase& c, const CaseOutcome& outcome, const CaseOutputPaths& paths,
                       std::ostream& err);
 
-/// Writes `text` to `path` atomically (temporary file, then rename; the directory is created).
+/// Writes `text` to `path` atomically (engine/document/atomic_write.h; the directory is created).
 /// Returns false after printing "cannot write FILE..." to `err`.
 bool writeCaseFile(const std::filesystem::path& path, const std::string& text, std::ostream& err);
 

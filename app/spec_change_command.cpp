@@ -27,7 +27,7 @@ bool SpecChangeCommand::mergeWith(const QUndoCommand* other) {
     m_after = o->m_after;
     setText(o->text());
     // Back where it started: the merged step does nothing and leaves the stack.
-    if (engine::projectToJson(m_after.project) == engine::projectToJson(m_before.project))
+    if (m_after.project == m_before.project)
         setObsolete(true);
     return true;
 }

@@ -218,7 +218,7 @@ void SpineDocument::loadSurfaces(const QString& baseDir) {
 
 bool SpineDocument::submitProjectEdit(const QString& text, const engine::Project& newProject,
                                       const QString& mergeKey, QString* error) {
-    if (engine::specToJson(newProject.spine) != engine::specToJson(m_project.spine)) {
+    if (newProject.spine != m_project.spine) {
         const QString message =
             tr("The change \"%1\" was refused: a load-case edit cannot change the spine.")
                 .arg(text);
@@ -244,8 +244,7 @@ void SpineDocument::setActiveCase(int index) {
 
 void SpineDocument::applyState(const engine::Project& project,
                                const engine::SpineAnatomy& anatomy) {
-    const bool spineChanged =
-        engine::specToJson(project.spine) != engine::specToJson(m_project.spine);
+    const bool spineChanged = project.spine != m_project.spine;
     const bool surfaces = project.scannedSurfaces != m_project.scannedSurfaces;
     const int active = m_project.activeCase;
     m_project = project;

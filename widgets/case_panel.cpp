@@ -32,8 +32,8 @@ namespace spine::widgets {
 
 namespace {
 
-constexpr double kMm = 1e-3;
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kMm = engine::kMPerMm;
+constexpr double kDeg = engine::kRadPerDeg;
 
 QString dofName(int dof) {
     static const char* const names[6] = {"X", "Y", "Z", "RX", "RY", "RZ"};

@@ -9,14 +9,11 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include <numbers>
 #include <string>
 
 namespace spine::widgets {
 
-namespace {
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-}
+namespace {}
 
 CoronalCurveDialog::CoronalCurveDialog(const std::vector<std::string>& levels, QWidget* parent)
     : QDialog(parent), m_levels(levels) {

@@ -25,13 +25,10 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <numbers>
 
 namespace spine::widgets {
 
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 QString num(double v, int decimals = 1) {
     return QLocale().toString(v, 'f', decimals);

@@ -3,9 +3,9 @@
 #include "app/cli/cli_command.h"
 #include "engine/cases/case_results_io.h"
 #include "engine/cases/case_validation.h"
+#include "engine/document/units.h"
 
 #include <cstdio>
-#include <numbers>
 #include <ostream>
 #include <sstream>
 
@@ -14,9 +14,6 @@ namespace {
 
 using Eigen::Vector3d;
 using namespace spine::engine;
-
-constexpr double kToMm = 1e3;
-constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 } // namespace
 
@@ -38,8 +35,8 @@ void printCaseSummary(const SpineCase& c, const CaseOutcome& o, std::ostream& ou
                   "uz(mm)", "rx(deg)", "ry(deg)", "rz(deg)");
     out << buf;
     for (const VertebraResult& v : f.results.vertebrae) {
-        const Vector3d t = kToMm * v.translation;
-        const Vector3d r = kToDeg * v.rotation;
+        const Vector3d t = engine::kMmPerM * v.translation;
+        const Vector3d r = engine::kDegPerRad * v.rotation;
         std::snprintf(buf, sizeof buf, "%-8s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", v.name.c_str(),
                       t.x(), t.y(), t.z(), r.x(), r.y(), r.z());
         out << buf;

@@ -5,6 +5,7 @@
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/subject_scaling.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/document/units.h"
 
 #include <cmath>
 #include <exception>
@@ -20,7 +21,7 @@ namespace spine::app::cli {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = engine::kRadPerDeg;
 
 const char* const kUsage =
     "Usage: spinelab-cli customise --output FILE.json [options]\n\n"

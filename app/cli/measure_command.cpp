@@ -4,13 +4,13 @@
 #include "engine/anatomy/spec_json.h"
 #include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/template_data.h"
+#include "engine/document/units.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <numbers>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -19,10 +19,8 @@ namespace spine::app::cli {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 double deg(double rad) {
-    return std::round(rad / kDeg * 10.0) / 10.0;
+    return std::round(rad / engine::kRadPerDeg * 10.0) / 10.0;
 }
 
 std::string side(engine::CurveSide s) {
@@ -41,7 +39,7 @@ std::optional<double> parseDegrees(const std::string& s) {
         const double v = std::stod(s, &used);
         if (used != s.size() || !std::isfinite(v) || v < 0 || v > 180)
             return std::nullopt;
-        return v * kDeg;
+        return v * engine::kRadPerDeg;
     } catch (const std::exception&) {
         return std::nullopt;
     }
@@ -156,7 +154,8 @@ int runMeasure(std::span<const std::string> args, CliIo io) {
            << line("pelvic incidence", deg(s.pelvicIncidence), "deg")
            << line("pelvic tilt", deg(s.pelvicTilt), "deg")
            << line("sacral slope", deg(s.sacralSlope), "deg")
-           << line("sagittal vertical axis (C7 to S1)", s.sagittalVerticalAxis * 1e3, "mm")
+           << line("sagittal vertical axis (C7 to S1)", s.sagittalVerticalAxis * engine::kMmPerM,
+                   "mm")
            << "\nCoronal curves (5 degrees or more)\n";
     if (m.coronalCurves.empty())
         io.out << "  none: the spine is straight in the coronal plane\n";

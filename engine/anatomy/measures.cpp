@@ -1,6 +1,7 @@
 #include "engine/anatomy/measures.h"
 
 #include "engine/anatomy/spine_builder.h"
+#include "engine/document/units.h"
 
 #include <cmath>
 #include <numbers>
@@ -59,8 +60,6 @@ namespace spine::engine {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 double coronalTiltOf(const Eigen::Vector3d& d) {
     return std::atan2(d.z(), d.y());
 }
@@ -109,7 +108,7 @@ std::vector<CoronalCurveMeasure> measureCoronalCurves(const SpineAnatomy& spine,
     struct Turn {
         int from, to;
     };
-    constexpr double kPlateau = 0.5 * kDegree;
+    constexpr double kPlateau = 0.5 * kRadPerDeg;
     std::vector<Turn> turns;
     // A running extreme with its plateau; `sign` +1 tracks a maximum, -1 a minimum.
     struct Tracker {
@@ -172,7 +171,7 @@ std::vector<CoronalCurveMeasure> measureCoronalCurves(const SpineAnatomy& spine,
         // point may lie a few levels out. Walk each end in towards the apex while the next
         // vertebra is tilted by less than a quarter degree more: the end vertebra is the last one
         // tilted into the curve.
-        constexpr double kStep = 0.25 * kDegree;
+        constexpr double kStep = 0.25 * kRadPerDeg;
         auto up = [&](int i) { return tilt[static_cast<std::size_t>(2 * i)]; };
         auto down = [&](int i) { return tilt[static_cast<std::size_t>(2 * i + 1)]; };
         while (a + 2 < b && std::abs(up(a + 1) - up(a)) < kStep)
@@ -252,7 +251,7 @@ LenkeClassification classifyLenke(const SpineAnatomy& spine,
         if (slot && (!*slot || c.cobb > (*slot)->cobb))
             *slot = &c;
     }
-    constexpr double kScoliosis = 10 * kDegree;
+    constexpr double kScoliosis = 10 * kRadPerDeg;
     if ((!mt || mt->cobb < kScoliosis) && (!tl || tl->cobb < kScoliosis)) {
         result.reason = "no thoracic or lumbar curve of 10 degrees or more: not a scoliosis";
         return result;
@@ -273,11 +272,11 @@ LenkeClassification classifyLenke(const SpineAnatomy& spine,
                           const char* name) -> bool {
         if (!c || c->cobb < kScoliosis)
             return false;
-        if (isMajor || kyphosis >= 20 * kDegree)
+        if (isMajor || kyphosis >= 20 * kRadPerDeg)
             return true;
         if (bend)
-            return *bend >= 25 * kDegree;
-        if (c->cobb < 25 * kDegree)
+            return *bend >= 25 * kRadPerDeg;
+        if (c->cobb < 25 * kRadPerDeg)
             return false; // bending only reduces a curve: it cannot reach 25 degrees
         missing += missing.empty() ? name : std::string(", ") + name;
         return false;
@@ -332,7 +331,7 @@ LenkeClassification classifyLenke(const SpineAnatomy& spine,
     else
         result.lumbarModifier = 'C';
     result.sagittalModifier =
-        kyphT5T12 < 10 * kDegree ? '-' : (kyphT5T12 > 40 * kDegree ? '+' : 'N');
+        kyphT5T12 < 10 * kRadPerDeg ? '-' : (kyphT5T12 > 40 * kRadPerDeg ? '+' : 'N');
     result.defined = true;
     result.reason = "Lenke et al. 2001: regions by apex, structural minor curves by side-bending "
                     "Cobb >= 25 deg or regional kyphosis >= +20 deg";
@@ -345,7 +344,7 @@ ClinicalMeasures measureClinical(const SpineAnatomy& spine, const BendingCobbs& 
     m.kyphosisT2T5 = sagittalCobb(spine, "T2", EndplateSide::Upper, "T5", EndplateSide::Lower);
     m.kyphosisT5T12 = sagittalCobb(spine, "T5", EndplateSide::Upper, "T12", EndplateSide::Lower);
     m.kyphosisT10L2 = sagittalCobb(spine, "T10", EndplateSide::Upper, "L2", EndplateSide::Lower);
-    m.coronalCurves = measureCoronalCurves(spine, 5 * kDegree);
+    m.coronalCurves = measureCoronalCurves(spine, 5 * kRadPerDeg);
     m.lenke = classifyLenke(spine, m.coronalCurves, bending);
     return m;
 }

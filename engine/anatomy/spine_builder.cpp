@@ -1,6 +1,7 @@
 #include "engine/anatomy/spine_builder.h"
 
 #include "engine/anatomy/measures.h"
+#include "engine/document/units.h"
 
 #include <Eigen/LU>
 
@@ -16,8 +17,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 Vector3d sagittalDirection(double tilt) {
     return {std::sin(tilt), std::cos(tilt), 0.0};
 }
@@ -27,7 +26,7 @@ Eigen::Matrix3d rotationZ(double angle) {
 }
 
 std::string mm(double v) {
-    return std::to_string(static_cast<int>(std::lround(v * 1e3))) + " mm";
+    return std::to_string(static_cast<int>(std::lround(v * kMmPerM))) + " mm";
 }
 
 void require(bool ok, const std::string& message) {
@@ -86,14 +85,14 @@ void validateLevel(const LevelSpec& level) {
             require(v > 0 && v < 0.2, level.name + ": " + std::string(p.label) + " = " + mm(v) +
                                           " is impossible (must lie in 0-200 mm)");
         else
-            require(std::abs(v) < 85 * kDeg,
+            require(std::abs(v) < 85 * kRadPerDeg,
                     level.name + ": " + std::string(p.label) + " must lie within +/-85 degrees");
     }
     require(d.canalWidth < d.transverseProcessSpan,
             level.name + ": the spinal canal (" + mm(d.canalWidth) +
                 ") must be narrower than the transverse process span (" +
                 mm(d.transverseProcessSpan) + ")");
-    require(std::abs(bodyWedge(d)) < 30 * kDeg,
+    require(std::abs(bodyWedge(d)) < 30 * kRadPerDeg,
             level.name + ": anterior and posterior body heights differ too much for the depth");
 }
 
@@ -260,9 +259,9 @@ void validateCurves(const SpineSpec& spec) {
                 label + ": end vertebrae and apex must be levels C2..L5");
         require(u < a && a < l,
                 label + ": the apex " + c.apex + " must lie between the end vertebrae");
-        require(c.cobb > 0 && c.cobb < 100 * kDeg,
+        require(c.cobb > 0 && c.cobb < 100 * kRadPerDeg,
                 label + ": the Cobb angle must lie between 0 and 100 degrees");
-        require(c.apicalRotation >= 0 && c.apicalRotation < 45 * kDeg,
+        require(c.apicalRotation >= 0 && c.apicalRotation < 45 * kRadPerDeg,
                 label + ": apical rotation must lie between 0 and 45 degrees");
         require(c.bodyWedgeShare >= 0 && c.bodyWedgeShare < 1,
                 label + ": the body wedging share must lie in [0, 1)");
@@ -309,13 +308,14 @@ SpineAnatomy assemble(const SpineSpec& spec, const CurveTargets& targets) {
         // height.
         const double closure = std::abs(std::tan(discWedge[i])) * depth / 2 +
                                std::abs(std::tan(coronal.discWedge[i])) * width / 2;
-        require(closure < 0.95 * h,
-                "the " + discName(spec.levels[i].name, spec.levels[i + 1].name) +
-                    " disc cannot take a " +
-                    std::to_string(static_cast<int>(std::lround(discWedge[i] / kDeg))) +
-                    " degree sagittal and " +
-                    std::to_string(static_cast<int>(std::lround(coronal.discWedge[i] / kDeg))) +
-                    " degree coronal wedge with a height of " + mm(h) + ": reduce the curve");
+        require(
+            closure < 0.95 * h,
+            "the " + discName(spec.levels[i].name, spec.levels[i + 1].name) +
+                " disc cannot take a " +
+                std::to_string(static_cast<int>(std::lround(discWedge[i] / kRadPerDeg))) +
+                " degree sagittal and " +
+                std::to_string(static_cast<int>(std::lround(coronal.discWedge[i] / kRadPerDeg))) +
+                " degree coronal wedge with a height of " + mm(h) + ": reduce the curve");
     }
 
     SpineAnatomy spine;
@@ -416,13 +416,13 @@ SpineAnatomy buildSpine(const SpineSpec& spec) {
         require(spec.levels[i].mass > 0, spec.levels[i].name + ": mass must be positive");
     }
     const SagittalProfile& sag = spec.sagittal;
-    require(sag.pelvicIncidence > 20 * kDeg && sag.pelvicIncidence < 90 * kDeg,
+    require(sag.pelvicIncidence > 20 * kRadPerDeg && sag.pelvicIncidence < 90 * kRadPerDeg,
             "pelvic incidence must lie between 20 and 90 degrees");
-    require(sag.sacralSlope() > 0 && sag.sacralSlope() < 70 * kDeg,
+    require(sag.sacralSlope() > 0 && sag.sacralSlope() < 70 * kRadPerDeg,
             "sacral slope (pelvic incidence minus pelvic tilt) must lie between 0 and 70 degrees");
-    require(std::abs(sag.cervicalLordosis) < 80 * kDeg &&
-                std::abs(sag.thoracicKyphosis) < 120 * kDeg &&
-                std::abs(sag.lumbarLordosis) < 120 * kDeg,
+    require(std::abs(sag.cervicalLordosis) < 80 * kRadPerDeg &&
+                std::abs(sag.thoracicKyphosis) < 120 * kRadPerDeg &&
+                std::abs(sag.lumbarLordosis) < 120 * kRadPerDeg,
             "sagittal curves must lie within +/-80 (cervical) and +/-120 (thoracic, lumbar) "
             "degrees");
     {
@@ -487,7 +487,7 @@ SpineAnatomy buildSpine(const SpineSpec& spec) {
     const Eigen::VectorXd wanted = pack(requested);
     Eigen::VectorXd x = wanted;
     constexpr int kMaxIterations = 30;
-    constexpr double kTolerance = 1e-4 * kDeg;
+    constexpr double kTolerance = 1e-4 * kRadPerDeg;
     constexpr double kStep = 1e-6;
     for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
         SpineAnatomy spine = assemble(spec, unpack(x));
@@ -509,7 +509,7 @@ SpineAnatomy buildSpine(const SpineSpec& spec) {
         const Eigen::VectorXd step = J.fullPivLu().solve(-residual);
         // Keep each step moderate so a wedge never jumps past what the discs can take.
         const double largest = step.cwiseAbs().maxCoeff();
-        x += largest > 10 * kDeg ? Eigen::VectorXd(step * (10 * kDeg / largest)) : step;
+        x += largest > 10 * kRadPerDeg ? Eigen::VectorXd(step * (10 * kRadPerDeg / largest)) : step;
     }
     throw SpecError("the requested curves cannot be reproduced together (the sagittal and coronal "
                     "targets did not converge): reduce the curves or the apical rotations");

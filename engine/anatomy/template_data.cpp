@@ -1,5 +1,7 @@
 #include "engine/anatomy/template_data.h"
 
+#include "engine/document/units.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -144,11 +146,11 @@ void requirePositive(const std::map<std::string, double>& v, const fs::path& fil
 
 double toSi(double value, const std::string& unit) {
     if (unit == "mm")
-        return value * 1e-3;
+        return value * kMPerMm;
     if (unit == "m" || unit == "kg" || unit == "kg*m2" || unit == "-" || unit == "rad")
         return value;
     if (unit == "deg")
-        return value * std::numbers::pi / 180.0;
+        return value * kPi / 180.0; // (v * pi) / 180, as the data were always read
     throw DataError("unknown unit '" + unit + "'");
 }
 

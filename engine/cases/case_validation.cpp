@@ -2,6 +2,7 @@
 
 #include "engine/anatomy/spine_builder.h"
 #include "engine/cases/spine_fe_parameters.h"
+#include "engine/document/units.h"
 #include "engine/fe/fe_model.h"
 
 #include <Eigen/SVD>
@@ -20,8 +21,8 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Severity = CaseProblem::Severity;
 
-constexpr double kToMm = 1e3;
-constexpr double kToDeg = 180.0 / std::numbers::pi;
+constexpr double kToMm = kMmPerM;
+constexpr double kToDeg = kDegPerRad;
 
 const char* const kTranslationWords[3] = {"along X (anterior-posterior)",
                                           "along Y (vertical, superior-inferior)",

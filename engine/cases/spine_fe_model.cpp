@@ -1,17 +1,15 @@
 #include "engine/cases/spine_fe_model.h"
 
+#include "engine/document/units.h"
 #include "engine/fe/fe_model.h"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace spine::engine {
 namespace {
 
 using Eigen::Vector3d;
-
-constexpr double kPi = std::numbers::pi;
 
 bool defined(const Vector3d& v) {
     return v.allFinite() && v.squaredNorm() > 0;

@@ -1,4 +1,5 @@
 // Sacrum (with the coccyx) and pelvis (both hip bones).
+#include "engine/document/units.h"
 #include "engine/geometry/level_solid.h"
 #include "engine/geometry/level_solid_parts.h"
 #include "engine/geometry/pelvis_shapes.h"
@@ -7,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 namespace spine::engine::detail {
@@ -15,8 +15,6 @@ namespace spine::engine::detail {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kMm = 1e-3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double lerp(double a, double b, double t) {
     return a + (b - a) * t;
@@ -65,13 +63,13 @@ ImplicitSolid sacrumSolid(const Vertebra& v) {
     // Fused bodies S1..S5, from the S1 endplate (cut flat at A) to the apex.
     {
         std::vector<SweepNode> nodes;
-        nodes.push_back({A + 6 * kMm * n1, 0.5 * W1, 0.5 * D1, Z});
+        nodes.push_back({A + 6 * kMPerMm * n1, 0.5 * W1, 0.5 * D1, Z});
         for (double t : {0.25, 0.5, 0.75, 1.0})
             nodes.push_back(
                 {curve(t), 0.5 * W1 * lerp(1.0, 0.32, t), 0.5 * D1 * lerp(0.85, 0.4, t), Z});
         ImplicitSolid column;
         column.unite(sweptBar(nodes, 0.8));
-        column.intersect(sdf::halfSpace(A, n1, column.bounds()), 1.0 * kMm);
+        column.intersect(sdf::halfSpace(A, n1, column.bounds()), 1.0 * kMPerMm);
         s.unite(column.asPart());
     }
     // Lateral masses: a broad plate behind the bodies' front, widest at the alae (C, D), its
@@ -91,7 +89,7 @@ ImplicitSolid sacrumSolid(const Vertebra& v) {
             nodes.push_back(
                 {curve(t) + massOffset(t) * Vector3d::UnitX(), widths[k] * halfW, thick[k] * T, Z});
         }
-        s.unite(sweptBar(nodes, 1.0), 4.0 * kMm);
+        s.unite(sweptBar(nodes, 1.0), 4.0 * kMPerMm);
     }
     // Dorsal roof of the canal (fused laminae), ending at the hiatus.
     auto roofOffset = [&](double t) { return lerp(-(T - 0.5 * D1 - 0.11 * T), -0.2 * T, t / 0.8); };
@@ -104,38 +102,40 @@ ImplicitSolid sacrumSolid(const Vertebra& v) {
         ImplicitSolid roof;
         roof.unite(sweptBar(nodes, 1.0));
         roof.intersect(sdf::halfSpace(A - 0.19 * d.sacrumLength * n1, n1, roof.bounds()),
-                       2.0 * kMm);
-        s.unite(roof.asPart(), 5.0 * kMm);
+                       2.0 * kMPerMm);
+        s.unite(roof.asPart(), 5.0 * kMPerMm);
     }
     // Alae: the superior surfaces from the S1 body out to the lateral tips C and D.
     for (double sd : {-1.0, 1.0}) {
         const Vector3d tip = sd < 0 ? L.C : L.D;
-        const Vector3d root(A.x() - 0.25 * D1, tip.y() + 2 * kMm, sd * 0.3 * W1);
+        const Vector3d root(A.x() - 0.25 * D1, tip.y() + 2 * kMPerMm, sd * 0.3 * W1);
         const double r = 0.11 * d.sacrumLength;
         const Vector3d dir = (tip - root).normalized();
         s.unite(sdf::ellipsoid(0.5 * (root + tip - r * dir),
                                sdf::frameFrom(tip - root, Vector3d::UnitY()),
                                Vector3d(0.5 * (tip - root).norm() + 0.5 * r, r, 0.9 * r)),
-                5.0 * kMm);
+                5.0 * kMPerMm);
         // Superior articular processes of S1, for L5's inferior facets (lumbar joint geometry).
-        const double psi = 35 * kDeg;
+        const double psi = 35 * kRadPerDeg;
         const Vector3d nF(-std::sin(psi), 0, -sd * std::cos(psi));
-        const double zF = 0.5 * W1 + 0.5 * kMm;
+        const double zF = 0.5 * W1 + 0.5 * kMPerMm;
         const Vector3d Js(A.x() - 0.5 * D1 - 0.42 * W1,
                           A.y() + 0.5 * assumedDiscHeight(Region::Lumbar), sd * zF);
-        const Vector3d cs = Js - (1.7 * kMm + 2.5 * kMm) * nF;
-        const Vector3d bottom = cs - Vector3d(0, 16 * kMm, 0);
-        const Vector3d top = cs - Vector3d(0, 4.5 * kMm, 0);
-        s.unite(sdf::taperedPlate(bottom, top, 5.5 * kMm, 4.0 * kMm, nF, 2.5 * kMm), 3.0 * kMm);
+        const Vector3d cs = Js - (1.7 * kMPerMm + 2.5 * kMPerMm) * nF;
+        const Vector3d bottom = cs - Vector3d(0, 16 * kMPerMm, 0);
+        const Vector3d top = cs - Vector3d(0, 4.5 * kMPerMm, 0);
+        s.unite(sdf::taperedPlate(bottom, top, 5.5 * kMPerMm, 4.0 * kMPerMm, nF, 2.5 * kMPerMm),
+                3.0 * kMPerMm);
     }
     // Median sacral crest along the roof, its tubercle at E.
     {
-        const Vector3d tuber = L.E + 4.0 * kMm * Vector3d::UnitX();
+        const Vector3d tuber = L.E + 4.0 * kMPerMm * Vector3d::UnitX();
         const Vector3d up = curve(0.3) + (roofOffset(0.3) - 0.09 * T) * anterior(0.3);
         const Vector3d low = curve(0.62) + (roofOffset(0.62) - 0.07 * T) * anterior(0.62);
-        s.unite(sdf::tube({up, tuber, low}, {3.0 * kMm, 4.0 * kMm, 2.5 * kMm}, false, 0),
-                3.0 * kMm);
-        s.unite(sdf::sphere(tuber, 4.0 * kMm), 3.0 * kMm);
+        s.unite(
+            sdf::tube({up, tuber, low}, {3.0 * kMPerMm, 4.0 * kMPerMm, 2.5 * kMPerMm}, false, 0),
+            3.0 * kMPerMm);
+        s.unite(sdf::sphere(tuber, 4.0 * kMPerMm), 3.0 * kMPerMm);
     }
     // Coccyx: three small segments curving forward below the apex.
     {
@@ -145,7 +145,7 @@ ImplicitSolid sacrumSolid(const Vertebra& v) {
         const Vector3d c1 = B + l * down, c2 = c1 + l * (down + 0.5 * fwd).normalized(),
                        c3 = c2 + 0.8 * l * (down + 1.2 * fwd).normalized();
         s.unite(sdf::tube({B, c1, c2, c3}, {0.07 * W1, 0.06 * W1, 0.045 * W1, 0.03 * W1}, false, 0),
-                3.0 * kMm);
+                3.0 * kMPerMm);
     }
 
     // Sacral canal (open at S1 behind the body, closed below at the hiatus) and four pairs of
@@ -157,18 +157,18 @@ ImplicitSolid sacrumSolid(const Vertebra& v) {
                                             anterior(std::max(t, 0.0)),
                              lerp(0.3 * W1, 0.1 * W1, t / 0.86), lerp(0.13 * T, 0.05 * T, t / 0.86),
                              Z});
-        s.subtract(sweptBar(nodes, 1.0), 1.5 * kMm);
+        s.subtract(sweptBar(nodes, 1.0), 1.5 * kMPerMm);
     }
     for (int k = 1; k <= 4; ++k) {
         const double t = 0.12 + 0.17 * k;
         const Vector3d c = curve(t);
         const Vector3d n = anterior(t);
-        const double z = 0.5 * W1 * lerp(1.0, 0.32, t) + 3.5 * kMm;
-        const double r = lerp(5.5, 3.0, t) * kMm;
+        const double z = 0.5 * W1 * lerp(1.0, 0.32, t) + 3.5 * kMPerMm;
+        const double r = lerp(5.5, 3.0, t) * kMPerMm;
         for (double sd : {-1.0, 1.0})
             s.subtract(sdf::capsule(c + 0.6 * D1 * n + sd * z * Z,
                                     c + (massOffset(t) - 0.3 * T) * n + sd * z * Z, r),
-                       1.0 * kMm);
+                       1.0 * kMPerMm);
     }
     return s;
 }
@@ -186,9 +186,9 @@ ImplicitSolid pelvisSolid(const Vertebra& v) {
     const double sizeScale = std::cbrt(sx * sy * sz);
     // Reference millimetres to metres in the pelvis frame (z on the right side).
     auto R = [&](double x, double y, double z) {
-        return Vector3d(x * kMm * sx, y * kMm * sy, z * kMm * sz);
+        return Vector3d(x * kMPerMm * sx, y * kMPerMm * sy, z * kMPerMm * sz);
     };
-    auto mm = [&](double x) { return x * kMm * sizeScale; };
+    auto mm = [&](double x) { return x * kMPerMm * sizeScale; };
     const double sacrumHalf = 0.205 * d.iliacCrestWidth; // room left for the sacrum
     const double rHead = 0.145 * d.hipWidth;             // femoral head radius
     // S1 frame (the sacrum's): origin A, y along the S1 endplate normal, x anterior.
@@ -231,7 +231,7 @@ ImplicitSolid pelvisSolid(const Vertebra& v) {
             return 7.0 + 9.0 * body + 10.0 * postr;
         };
         const std::vector<Eigen::Vector2d> outlineRef = {
-            {asis.x() / kMm / sx + 2, asis.y() / kMm / sy + 2},
+            {asis.x() / kMPerMm / sx + 2, asis.y() / kMPerMm / sy + 2},
             {30, 112},
             {12, 136},
             {-15, 149},
@@ -254,15 +254,16 @@ ImplicitSolid pelvisSolid(const Vertebra& v) {
             {33, 72}};
         std::vector<Eigen::Vector2d> outline;
         for (const auto& q : outlineRef)
-            outline.emplace_back(q.x() * kMm * sx, q.y() * kMm * sy);
+            outline.emplace_back(q.x() * kMPerMm * sx, q.y() * kMPerMm * sy);
         Eigen::AlignedBox3d wingBox(mirror(R(-125, -15, 40)), mirror(R(45, 160, 150)));
-        s.unite(heightFieldPlate(
-                    [=](double x, double y) {
-                        return sd * Zref(x / kMm / sx, y / kMm / sy) * kMm * sz;
-                    },
-                    [=](double x, double y) { return mm(thick(x / kMm / sx, y / kMm / sy)); },
-                    outline, mm(3.0), wingBox),
-                mm(4.0));
+        s.unite(
+            heightFieldPlate(
+                [=](double x, double y) {
+                    return sd * Zref(x / kMPerMm / sx, y / kMPerMm / sy) * kMPerMm * sz;
+                },
+                [=](double x, double y) { return mm(thick(x / kMPerMm / sx, y / kMPerMm / sy)); },
+                outline, mm(3.0), wingBox),
+            mm(4.0));
         auto onWing = [&](double x, double y, double inward) {
             return P(x, y, Zref(x, y) - inward);
         };
@@ -283,7 +284,7 @@ ImplicitSolid pelvisSolid(const Vertebra& v) {
         // ASIS (its surface through C/D) and PSIS knobs.
         const Vector3d asisDir = mirror(Vector3d(1.0, 0.2, 0.3).normalized());
         s.unite(sdf::sphere(asis - mm(7) * asisDir, mm(7)), mm(4.0));
-        const Vector3d psis = onWing(-114, L.E.y() / kMm / sy + 4, -2);
+        const Vector3d psis = onWing(-114, L.E.y() / kMPerMm / sy + 4, -2);
         s.unite(sdf::sphere(psis, mm(8)), mm(5.0));
         // Posterior inferior iliac spine and the thick border of the greater sciatic notch.
         const std::vector<Vector3d> notch = {psis,

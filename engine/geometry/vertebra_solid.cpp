@@ -1,11 +1,11 @@
 // Typical vertebrae (C3-C7, T1-T12, L1-L5) and the vertebral body shared with C2.
+#include "engine/document/units.h"
 #include "engine/geometry/level_solid.h"
 #include "engine/geometry/level_solid_parts.h"
 #include "engine/geometry/sdf_primitives.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 namespace spine::engine::detail {
@@ -13,8 +13,6 @@ namespace spine::engine::detail {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kMm = 1e-3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double lerp(double a, double b, double t) {
     return a + (b - a) * t;
@@ -69,14 +67,14 @@ Vector3d onPlane(const Vector3d& p, const Vector3d& c, const Vector3d& n) {
 struct Style {
     BodyProfile profile = BodyProfile::Kidney;
     double waist = 0.06;
-    double laminaHeight = 0.85;  // of body height
-    double laminaDrop = 0.2;     // lamina centre below the body centre, of body height
-    double facetPsi = 35 * kDeg; // facet plane from the sagittal plane
-    double facetTau = 0;         // facet normal tilt upwards
-    double facetThickness = 2.5 * kMm;
-    double facetGap = 2.6 * kMm;
-    double spinousHalf = 3.0 * kMm; // half thickness
-    double facetReach = 0.25;       // of facet height, joint centre to process tip
+    double laminaHeight = 0.85;        // of body height
+    double laminaDrop = 0.2;           // lamina centre below the body centre, of body height
+    double facetPsi = 35 * kRadPerDeg; // facet plane from the sagittal plane
+    double facetTau = 0;               // facet normal tilt upwards
+    double facetThickness = 2.5 * kMPerMm;
+    double facetGap = 2.6 * kMPerMm;
+    double spinousHalf = 3.0 * kMPerMm; // half thickness
+    double facetReach = 0.25;           // of facet height, joint centre to process tip
 };
 
 Style styleOf(const Vertebra& v) {
@@ -87,32 +85,32 @@ Style styleOf(const Vertebra& v) {
         s.waist = 0.09;
         s.laminaHeight = 0.78;
         s.laminaDrop = 0.3;
-        s.facetPsi = 35 * kDeg;
-        s.facetGap = 3.4 * kMm;
+        s.facetPsi = 35 * kRadPerDeg;
+        s.facetGap = 3.4 * kMPerMm;
         s.facetReach = 0.07;
-        s.spinousHalf = 3.2 * kMm;
+        s.spinousHalf = 3.2 * kMPerMm;
         break;
     case Region::Thoracic:
         s.profile = BodyProfile::Heart;
         s.waist = 0.07;
         s.laminaHeight = 0.85;
         s.laminaDrop = 0.2;
-        s.facetPsi = 75 * kDeg;
-        s.facetTau = 22 * kDeg;
-        s.facetThickness = 2.2 * kMm;
-        s.facetGap = 3.0 * kMm;
-        s.spinousHalf = 2.4 * kMm;
+        s.facetPsi = 75 * kRadPerDeg;
+        s.facetTau = 22 * kRadPerDeg;
+        s.facetThickness = 2.2 * kMPerMm;
+        s.facetGap = 3.0 * kMPerMm;
+        s.spinousHalf = 2.4 * kMPerMm;
         break;
     default:
         s.profile = BodyProfile::Rectangle;
         s.waist = 0.04;
         s.laminaHeight = 0.75;
         s.laminaDrop = 0.1;
-        s.facetPsi = 90 * kDeg;
-        s.facetTau = 45 * kDeg;
-        s.facetThickness = 2.0 * kMm;
-        s.facetGap = 3.0 * kMm;
-        s.spinousHalf = 2.0 * kMm;
+        s.facetPsi = 90 * kRadPerDeg;
+        s.facetTau = 45 * kRadPerDeg;
+        s.facetThickness = 2.0 * kMPerMm;
+        s.facetGap = 3.0 * kMPerMm;
+        s.spinousHalf = 2.0 * kMPerMm;
         break;
     }
     return s;
@@ -151,8 +149,8 @@ SolidPart vertebralBody(const Vertebra& v, BodyProfile profile, double waist, do
                 const double dy = -e->normal.dot(q - e->centre) / e->normal.y();
                 box.extend(Vector3d(q.x(), q.y() + dy, q.z()));
             }
-    box.extend(box.min() - Vector3d::Constant(kMm));
-    box.extend(box.max() + Vector3d::Constant(kMm));
+    box.extend(box.min() - Vector3d::Constant(kMPerMm));
+    box.extend(box.max() + Vector3d::Constant(kMPerMm));
     return {field, box};
 }
 
@@ -177,20 +175,21 @@ ImplicitSolid typicalVertebraSolid(const Vertebra& v, const TypicalOptions& opti
     const double dA = assumedDiscHeight(v.region);
 
     ImplicitSolid s;
-    s.unite(vertebralBody(v, st.profile, st.waist, std::min(2.5 * kMm, 0.12 * h)));
+    s.unite(vertebralBody(v, st.profile, st.waist, std::min(2.5 * kMPerMm, 0.12 * h)));
     if (options.extra)
         options.extra(s);
 
     // Uncinate processes: lips along the lateral borders of the cervical upper endplate.
     if (cervical && options.uncinate) {
         for (double sd : {-1.0, 1.0}) {
-            const double zl = sd * (0.5 * d.endplateWidthUpper - 1.6 * kMm);
+            const double zl = sd * (0.5 * d.endplateWidthUpper - 1.6 * kMPerMm);
             const Vector3d front(0.35 * a, 0, zl), back(-0.75 * a, 0, zl);
             auto lift = [&](const Vector3d& p) {
                 const Vector3d q = onPlane(p, v.upperLocal.centre, v.upperLocal.normal);
-                return Vector3d(q + 0.2 * kMm * v.upperLocal.normal);
+                return Vector3d(q + 0.2 * kMPerMm * v.upperLocal.normal);
             };
-            s.unite(sdf::roundCone(lift(front), lift(back), 1.2 * kMm, 1.7 * kMm), 1.2 * kMm);
+            s.unite(sdf::roundCone(lift(front), lift(back), 1.2 * kMPerMm, 1.7 * kMPerMm),
+                    1.2 * kMPerMm);
         }
     }
 
@@ -202,18 +201,18 @@ ImplicitSolid typicalVertebraSolid(const Vertebra& v, const TypicalOptions& opti
         const double pw = d.pedicleWidth, ph = std::max(d.pedicleHeight, d.pedicleWidth);
         s.unite(sdf::roundBox(0.5 * (S + J), sdf::frameFrom(J - S, Vector3d::UnitY()),
                               Vector3d(0.5 * (J - S).norm(), 0.5 * ph, 0.5 * pw), 0.48 * pw),
-                1.5 * kMm);
+                1.5 * kMPerMm);
 
         // Lamina: a plate from the junction to the midline, leaning back, bent around the canal.
-        const Vector3d Jl(xJ - 0.5 * std::max(d.laminaThickness, 3.5 * kMm), yLam,
+        const Vector3d Jl(xJ - 0.5 * std::max(d.laminaThickness, 3.5 * kMPerMm), yLam,
                           sd * (zPed - (lumbar ? 0.5 * d.pedicleWidth : 0.0)));
         const Vector3d M(xLam, yLam, 0);
-        const double lt = std::max(d.laminaThickness, 3.5 * kMm);
-        const double lean = (thoracic ? 25.0 : 15.0) * kDeg;
+        const double lt = std::max(d.laminaThickness, 3.5 * kMPerMm);
+        const double lean = (thoracic ? 25.0 : 15.0) * kRadPerDeg;
         const Vector3d up(std::sin(lean), std::cos(lean), 0); // inferior border behind
         const double xc = xPost - 0.5 * d.canalDepth;
-        const double ea = 0.5 * d.canalDepth + 0.5 * lt + 0.3 * kMm;
-        const double eb = 0.5 * d.canalWidth + 0.5 * lt + 0.3 * kMm;
+        const double ea = 0.5 * d.canalDepth + 0.5 * lt + 0.3 * kMPerMm;
+        const double eb = 0.5 * d.canalWidth + 0.5 * lt + 0.3 * kMPerMm;
         std::vector<Vector3d> arch;
         for (int k = 0; k <= 6; ++k) {
             Vector3d q = Jl + (M - Jl) * (k / 6.0);
@@ -233,35 +232,37 @@ ImplicitSolid typicalVertebraSolid(const Vertebra& v, const TypicalOptions& opti
                                   Vector3d(0.5 * (p1 - p0).norm() + 0.5 * lt,
                                            0.5 * st.laminaHeight * h, 0.5 * lt),
                                   0.45 * lt),
-                    1.0 * kMm);
+                    1.0 * kMPerMm);
         }
 
         // Transverse process to C (left) or D (right).
         const Vector3d tip = sd < 0 ? L.C : L.D;
         if (cervical) {
             // Anterior and posterior roots around the transverse foramen, meeting at the tip.
-            const double r = 1.9 * kMm;
+            const double r = 1.9 * kMPerMm;
             const Vector3d dir = (tip - Vector3d(0, 0, sd * b)).normalized();
             const Vector3d tipC = tip - r * dir;
-            s.unite(sdf::roundCone(Vector3d(0.2 * a, -0.1 * h, sd * 0.8 * b), tipC, 2.2 * kMm, r),
-                    1.0 * kMm);
+            s.unite(
+                sdf::roundCone(Vector3d(0.2 * a, -0.1 * h, sd * 0.8 * b), tipC, 2.2 * kMPerMm, r),
+                1.0 * kMPerMm);
             s.unite(sdf::roundCone(Vector3d(xJ + 0.3 * d.pedicleLength, yPed, sd * zPed), tipC,
-                                   2.4 * kMm, r),
-                    1.0 * kMm);
+                                   2.4 * kMPerMm, r),
+                    1.0 * kMPerMm);
         } else if (thoracic) {
             const Vector3d root(xJ + 0.2 * d.pedicleLength, yPed,
                                 sd * (zPed + 0.2 * d.pedicleWidth));
-            const double ra = 4.2 * kMm, rb = 4.6 * kMm;
+            const double ra = 4.2 * kMPerMm, rb = 4.6 * kMPerMm;
             const Vector3d dir = (tip - root).normalized();
-            s.unite(sdf::roundCone(root, tip - rb * dir, ra, rb), 1.5 * kMm);
+            s.unite(sdf::roundCone(root, tip - rb * dir, ra, rb), 1.5 * kMPerMm);
         } else {
             const Vector3d root(xJ + 0.3 * d.pedicleLength, yPed,
                                 sd * (zPed + 0.2 * d.pedicleWidth));
             const Vector3d dir = (tip - root).normalized();
-            const double ra = 0.32 * d.pedicleHeight, rb = 2.8 * kMm;
+            const double ra = 0.32 * d.pedicleHeight, rb = 2.8 * kMPerMm;
             Vector3d n = Vector3d::UnitX() - dir * dir.x();
             n.normalize();
-            s.unite(sdf::taperedPlate(root, tip - rb * dir, ra, rb, n, 2.4 * kMm), 1.5 * kMm);
+            s.unite(sdf::taperedPlate(root, tip - rb * dir, ra, rb, n, 2.4 * kMPerMm),
+                    1.5 * kMPerMm);
         }
 
         // Articular processes. Joints sit mid-disc so neighbouring levels meet; a superior process
@@ -270,46 +271,47 @@ ImplicitSolid typicalVertebraSolid(const Vertebra& v, const TypicalOptions& opti
         const Vector3d n = side(facetNormal(st.facetPsi, st.facetTau), sd);
         const double t = st.facetThickness;
         const double off = 0.5 * st.facetGap + t;
-        const double fr = 0.45 * std::max(d.facetWidth, 8 * kMm);
+        const double fr = 0.45 * std::max(d.facetWidth, 8 * kMPerMm);
         const double xF =
             xJ - (lumbar ? 0.5 * d.facetWidth : 0.0); // lumbar joints behind the pedicles
         const Vector3d Js(xF, yu + 0.5 * dA, sd * (zPed + (lumbar ? 0.3 * d.pedicleWidth : 0.0)));
         const Vector3d Ji(xF, yl - 0.5 * dA, Js.z());
         if (cervical) {
             // Articular pillar between the oblique joint planes above and below.
-            const double hw = 0.42 * std::max(d.facetWidth, 9 * kMm);
+            const double hw = 0.42 * std::max(d.facetWidth, 9 * kMPerMm);
             ImplicitSolid pillar;
-            const Vector3d c(xF - 0.5 * kMm, 0.5 * (yu + yl), sd * zPed);
+            const Vector3d c(xF - 0.5 * kMPerMm, 0.5 * (yu + yl), sd * zPed);
             pillar.unite(sdf::roundBox(
                 c, Eigen::Matrix3d::Identity(),
-                Vector3d(hw, 0.5 * (yu - yl) + 0.5 * dA + 0.5 * hw, 0.75 * hw), 2.5 * kMm));
+                Vector3d(hw, 0.5 * (yu - yl) + 0.5 * dA + 0.5 * hw, 0.75 * hw), 2.5 * kMPerMm));
             if (options.superiorFacets)
                 pillar.intersect(sdf::halfSpace(Js - 0.5 * st.facetGap * n, n, pillar.bounds()),
-                                 1.0 * kMm);
+                                 1.0 * kMPerMm);
             else
-                pillar.intersect(sdf::halfSpace(Vector3d(0, yu - 1.0 * kMm, 0), Vector3d::UnitY(),
-                                                pillar.bounds()),
-                                 1.0 * kMm);
+                pillar.intersect(sdf::halfSpace(Vector3d(0, yu - 1.0 * kMPerMm, 0),
+                                                Vector3d::UnitY(), pillar.bounds()),
+                                 1.0 * kMPerMm);
             const Vector3d nLow(-n.x(), -n.y(), -n.z());
             pillar.intersect(sdf::halfSpace(Ji - 0.5 * st.facetGap * nLow, nLow, pillar.bounds()),
-                             1.0 * kMm);
-            s.unite(pillar.asPart(), 1.5 * kMm);
+                             1.0 * kMPerMm);
+            s.unite(pillar.asPart(), 1.5 * kMPerMm);
         } else {
             // T1's superior facets meet C7's articular pillars: cervical orientation, and placed
             // from the canal (C7's short pedicles) rather than from T1's long pedicles.
             const bool transitional = v.name == "T1";
-            const Vector3d nS = transitional ? side(facetNormal(90 * kDeg, 45 * kDeg), sd) : n;
+            const Vector3d nS =
+                transitional ? side(facetNormal(90 * kRadPerDeg, 45 * kRadPerDeg), sd) : n;
             const Vector3d uS =
                 sdf::frameFrom(Vector3d::UnitY() - nS * nS.y(), Vector3d::UnitX()).col(0);
             const Vector3d JsS =
                 transitional ? Vector3d(xPost - 0.6 * d.canalDepth, Js.y(), Js.z()) : Js;
-            const double offS = transitional ? 0.5 * 3.0 * kMm + t : off;
+            const double offS = transitional ? 0.5 * 3.0 * kMPerMm + t : off;
             const Vector3d cs = JsS - offS * nS; // superior plate mid-plane
             const Vector3d sBottom = onPlane(
                 Vector3d(xJ, yPed, sd * (zPed + (lumbar ? 0.3 * d.pedicleWidth : 0.0))), cs, nS);
             const Vector3d sTop = cs + st.facetReach * d.facetHeight * uS;
             s.unite(sdf::taperedPlate(sBottom, sTop, (lumbar ? 0.75 : 1.0) * fr, 0.8 * fr, nS, t),
-                    1.5 * kMm);
+                    1.5 * kMPerMm);
             // T12's inferior facets are lumbar-like (they meet L1's).
             const bool thoracolumbar = v.name == "T12";
             Style lumbarStyle = st;
@@ -329,12 +331,12 @@ ImplicitSolid typicalVertebraSolid(const Vertebra& v, const TypicalOptions& opti
             const Vector3d ci = JiI + offI * nI; // inferior plate mid-plane
             const Vector3d iTop =
                 onPlane(Vector3d(xJ - 0.2 * d.pedicleLength,
-                                 yLam - (si.facetGap > 3.2 * kMm ? 0.2 * h : 0.0), sd * zPed),
+                                 yLam - (si.facetGap > 3.2 * kMPerMm ? 0.2 * h : 0.0), sd * zPed),
                         ci, nI);
             const Vector3d iBottom = ci - si.facetReach * d.facetHeight * uI;
-            s.unite(sdf::taperedPlate(iTop, iBottom, (si.facetGap > 3.2 * kMm ? 0.7 : 1.0) * fr,
+            s.unite(sdf::taperedPlate(iTop, iBottom, (si.facetGap > 3.2 * kMPerMm ? 0.7 : 1.0) * fr,
                                       0.8 * fr, nI, si.facetThickness),
-                    1.5 * kMm);
+                    1.5 * kMPerMm);
         }
     }
 
@@ -347,37 +349,38 @@ ImplicitSolid typicalVertebraSolid(const Vertebra& v, const TypicalOptions& opti
         if (lumbar) {
             // Horizontal hatchet: a tall plate flaring towards the tip.
             const double hr = 0.22 * h, ht = 0.25 * h;
-            s.unite(sdf::taperedPlate(root, E - ht * dir, hr, ht, z, st.spinousHalf), 2.0 * kMm);
+            s.unite(sdf::taperedPlate(root, E - ht * dir, hr, ht, z, st.spinousHalf),
+                    2.0 * kMPerMm);
         } else if (thoracic) {
-            const double rb = 2.6 * kMm;
+            const double rb = 2.6 * kMPerMm;
             s.unite(sdf::taperedPlate(root, E - rb * dir, 0.26 * h, rb, z, st.spinousHalf),
-                    1.5 * kMm);
-            s.unite(sdf::sphere(E - 3.2 * kMm * dir, 3.2 * kMm), 1.5 * kMm);
+                    1.5 * kMPerMm);
+            s.unite(sdf::sphere(E - 3.2 * kMPerMm * dir, 3.2 * kMPerMm), 1.5 * kMPerMm);
         } else if (bifid(v.name)) {
-            const double rb = 2.2 * kMm;
+            const double rb = 2.2 * kMPerMm;
             s.unite(sdf::taperedPlate(root, E - rb * dir, 0.28 * h, rb, z, st.spinousHalf),
-                    1.2 * kMm);
-            const Vector3d fork = E - 5.0 * kMm * dir;
+                    1.2 * kMPerMm);
+            const Vector3d fork = E - 5.0 * kMPerMm * dir;
             for (double sd : {-1.0, 1.0})
-                s.unite(sdf::roundCone(fork, E + 1.2 * kMm * dir + sd * 3.2 * kMm * z, 1.9 * kMm,
-                                       1.8 * kMm),
-                        0.6 * kMm);
+                s.unite(sdf::roundCone(fork, E + 1.2 * kMPerMm * dir + sd * 3.2 * kMPerMm * z,
+                                       1.9 * kMPerMm, 1.8 * kMPerMm),
+                        0.6 * kMPerMm);
         } else { // C7: long, single tubercle
-            const double rb = 3.0 * kMm;
+            const double rb = 3.0 * kMPerMm;
             s.unite(sdf::taperedPlate(root, E - rb * dir, 0.28 * h, rb, z, st.spinousHalf),
-                    1.5 * kMm);
-            s.unite(sdf::sphere(E - 3.0 * kMm * dir, 3.0 * kMm), 1.2 * kMm);
+                    1.5 * kMPerMm);
+            s.unite(sdf::sphere(E - 3.0 * kMPerMm * dir, 3.0 * kMPerMm), 1.2 * kMPerMm);
         }
     }
 
     // Spinal canal.
-    const Vector3d cc(xPost - 0.5 * d.canalDepth - 0.3 * kMm, 0, 0);
+    const Vector3d cc(xPost - 0.5 * d.canalDepth - 0.3 * kMPerMm, 0, 0);
     Eigen::Matrix3d axes;
     axes.col(0) = Vector3d::UnitX();
     axes.col(1) = Vector3d::UnitZ();
     axes.col(2) = -Vector3d::UnitY();
     s.subtract(sdf::ellipticCylinder(cc, axes, 0.5 * d.canalDepth, 0.5 * d.canalWidth, 2.0 * h),
-               1.0 * kMm);
+               1.0 * kMPerMm);
     return s;
 }
 

@@ -1,5 +1,6 @@
 #include "engine/io/dicom_reader.h"
 
+#include "engine/document/units.h"
 #include "engine/io/radiograph_calibration.h"
 #include "engine/io/radiograph_error.h"
 
@@ -43,7 +44,7 @@ std::optional<std::pair<double, double>> spacingAttribute(const gdcm::DataSet& d
         return std::nullopt;
     const double rowMm = a.GetValue(0);
     const double colMm = a.GetValue(1);
-    return std::make_pair(colMm * 1e-3, rowMm * 1e-3);
+    return std::make_pair(colMm * kMPerMm, rowMm * kMPerMm);
 }
 
 template <std::uint16_t G, std::uint16_t E>
@@ -60,7 +61,7 @@ std::optional<double> decimalAttribute(const gdcm::DataSet& ds) {
 
 std::string mm(double metres) {
     char buf[48];
-    std::snprintf(buf, sizeof buf, "%.4g mm", metres * 1e3);
+    std::snprintf(buf, sizeof buf, "%.4g mm", metres * kMmPerM);
     return buf;
 }
 

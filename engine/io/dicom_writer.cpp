@@ -1,5 +1,6 @@
 #include "engine/io/dicom_writer.h"
 
+#include "engine/document/units.h"
 #include "engine/io/radiograph_error.h"
 
 #include <gdcmAttribute.h>
@@ -63,8 +64,8 @@ void writeDicomSecondaryCapture(const GrayImage& image, const std::filesystem::p
                                         : gdcm::PhotometricInterpretation::MONOCHROME2);
     im.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
     if (image.isCalibrated() && !options.imagerPixelSpacing) {
-        im.SetSpacing(0, image.pixelSpacingX * 1e3);
-        im.SetSpacing(1, image.pixelSpacingY * 1e3);
+        im.SetSpacing(0, image.pixelSpacingX * kMmPerM);
+        im.SetSpacing(1, image.pixelSpacingY * kMmPerM);
     }
     im.SetSlope(options.rescaleSlope);
     im.SetIntercept(options.rescaleIntercept);
@@ -86,13 +87,13 @@ void writeDicomSecondaryCapture(const GrayImage& image, const std::filesystem::p
     if (image.isCalibrated()) {
         if (options.imagerPixelSpacing) {
             gdcm::Attribute<0x0018, 0x1164> a;
-            a.SetValue(image.pixelSpacingY * 1e3, 0);
-            a.SetValue(image.pixelSpacingX * 1e3, 1);
+            a.SetValue(image.pixelSpacingY * kMmPerM, 0);
+            a.SetValue(image.pixelSpacingX * kMmPerM, 1);
             ds.Replace(a.GetAsDataElement());
         } else {
             gdcm::Attribute<0x0028, 0x0030> a;
-            a.SetValue(image.pixelSpacingY * 1e3, 0);
-            a.SetValue(image.pixelSpacingX * 1e3, 1);
+            a.SetValue(image.pixelSpacingY * kMmPerM, 0);
+            a.SetValue(image.pixelSpacingX * kMmPerM, 1);
             ds.Replace(a.GetAsDataElement());
         }
         if (options.magnification > 0) {

@@ -1,5 +1,6 @@
 #include "engine/io/icp_alignment.h"
 
+#include "engine/document/units.h"
 #include "engine/io/mesh_repair.h"
 
 #include <Eigen/Eigenvalues>
@@ -56,7 +57,7 @@ Moments surfaceMoments(const TriMesh& m) {
 
 std::string mm(double m) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f mm", m * 1e3);
+    std::snprintf(buf, sizeof buf, "%.3f mm", m * kMmPerM);
     return buf;
 }
 

@@ -1,5 +1,6 @@
 #include "engine/io/mesh_import.h"
 
+#include "engine/document/units.h"
 #include "engine/geometry/mesh_check.h"
 
 #include <assimp/Importer.hpp>
@@ -41,14 +42,14 @@ double diagonalOf(const TriMesh& m) {
 std::string unknownUnitsMessage(double diag) {
     std::string msg = "its size (bounding-box diagonal " + fmt(diag, 4) +
                       " in file units) fits no vertebra: read as metres it would be " +
-                      fmt(diag * 1e3, 4) + " mm across, read as millimetres " + fmt(diag, 4) +
-                      " mm, and a vertebra is " + fmt(kMinVertebraDiagonal * 1e3) + "-" +
-                      fmt(kMaxVertebraDiagonal * 1e3) + " mm across";
+                      fmt(diag * kMmPerM, 4) + " mm across, read as millimetres " + fmt(diag, 4) +
+                      " mm, and a vertebra is " + fmt(kMinVertebraDiagonal * kMmPerM) + "-" +
+                      fmt(kMaxVertebraDiagonal * kMmPerM) + " mm across";
     std::vector<std::string> could;
     for (MeshUnits u : {MeshUnits::Centimetres, MeshUnits::Inches}) {
         const double m = diag * metresPerUnit(u);
         if (m >= kMinVertebraDiagonal && m <= kMaxVertebraDiagonal)
-            could.push_back(std::string(unitsName(u)) + " (" + fmt(m * 1e3, 4) + " mm)");
+            could.push_back(std::string(unitsName(u)) + " (" + fmt(m * kMmPerM, 4) + " mm)");
     }
     if (!could.empty()) {
         msg += "; it could be in ";
@@ -66,7 +67,7 @@ double metresPerUnit(MeshUnits units) {
     case MeshUnits::Metres:
         return 1.0;
     case MeshUnits::Millimetres:
-        return 1e-3;
+        return kMPerMm;
     case MeshUnits::Centimetres:
         return 1e-2;
     case MeshUnits::Inches:
@@ -92,7 +93,7 @@ const char* unitsName(MeshUnits units) {
 std::optional<MeshUnits> detectUnits(double diag) {
     if (diag >= kMinVertebraDiagonal && diag <= kMaxVertebraDiagonal)
         return MeshUnits::Metres;
-    if (diag >= kMinVertebraDiagonal * 1e3 && diag <= kMaxVertebraDiagonal * 1e3)
+    if (diag >= kMinVertebraDiagonal * kMmPerM && diag <= kMaxVertebraDiagonal * kMmPerM)
         return MeshUnits::Millimetres;
     return std::nullopt;
 }
@@ -114,7 +115,8 @@ std::string MeshImportReport::summary() const {
         s += "; no repair needed";
     }
     s += "; result " + std::to_string(triangles) + " triangles, " + std::to_string(vertices) +
-         " vertices, " + fmt(volume * 1e6, 4) + " cm3, " + fmt(diagonal * 1e3, 4) + " mm diagonal";
+         " vertices, " + fmt(volume * 1e6, 4) + " cm3, " + fmt(diagonal * kMmPerM, 4) +
+         " mm diagonal";
     return s;
 }
 

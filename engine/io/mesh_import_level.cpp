@@ -1,5 +1,6 @@
 #include "engine/io/mesh_import_level.h"
 
+#include "engine/document/units.h"
 #include "engine/geometry/mesh_check.h"
 #include "engine/io/mesh_repair.h"
 #include "engine/io/scanned_surface.h"
@@ -11,7 +12,7 @@ namespace {
 
 std::string mm(double m) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f mm", m * 1e3);
+    std::snprintf(buf, sizeof buf, "%.2f mm", m * kMmPerM);
     return buf;
 }
 

@@ -1,5 +1,6 @@
 #include "engine/io/radiograph_calibration.h"
 
+#include "engine/document/units.h"
 #include "engine/io/radiograph_error.h"
 
 #include <cmath>
@@ -11,7 +12,7 @@ namespace {
 
 std::string mmText(double metres) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4g mm", metres * 1e3);
+    std::snprintf(buf, sizeof buf, "%.4g mm", metres * kMmPerM);
     return buf;
 }
 

@@ -11,6 +11,7 @@ spinelab_target_defaults(spine_document_tests)
 gtest_discover_tests(spine_document_tests TEST_PREFIX "document." DISCOVERY_TIMEOUT 30)
 
 add_executable(spine_document_golden_tests
+    document_formats_test.cpp
     document_golden_test.cpp
 )
 target_link_libraries(spine_document_golden_tests PRIVATE spine::project spine::cases

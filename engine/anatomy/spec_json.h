@@ -15,11 +15,11 @@
 //                 "C2": { "dimensions": { ..., "dens_height": 17.8 } },
 //                 "Sacrum": { "dimensions": { "sacrum_length": 103.3, ... } }, "Pelvis": ... } }
 //
-// Exact round trip. specFromJson(specJson(s), b) reproduces every double of s bit for bit. Values
-// kept in SI (height, masses, inertias, shares) are written as the shortest decimal that reads back
-// to the same double; values shown in mm or degrees follow the exact-decimal rule of
-// engine/document/exact_decimal.h (the shortest shown value whose conversion v * 1e-3 or
-// v * (pi / 180) gives the SI value exactly, else the SI value beside it under key + "_si", e.g.
+// Exact round trip. specFromDocument(specJson(s), b, origin) reproduces every double of s bit for
+// bit. Values kept in SI (height, masses, inertias, shares) are written as the shortest decimal
+// that reads back to the same double; values shown in mm or degrees follow the exact-decimal rule
+// of engine/document/exact_decimal.h (the shortest shown value whose conversion v * 1e-3 or
+// v * pi / 180 gives the SI value exactly, else the SI value beside it under key + "_si", e.g.
 // "pedicle_width": 11.1, "pedicle_width_si": 0.0111; a "_si" key wins, must agree with its shown
 // key and needs it). Files without "_si" keys (all files of earlier versions) read as before.
 // Keys are written in sorted order.

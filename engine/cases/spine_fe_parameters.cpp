@@ -3,6 +3,8 @@
 #include "engine/anatomy/csv_table.h"
 #include "engine/anatomy/template_data.h"
 
+#include "engine/document/document_reader.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -36,46 +38,17 @@ constexpr std::pair<const char*, double SpineFeParameters::*> kConstantKeys[] = 
     {"ligament_toe_strain", &SpineFeParameters::ligamentToeStrain},
 };
 
-class Reader {
-public:
-    Reader(std::string origin, std::string prefix)
-        : m_origin(std::move(origin)), m_prefix(std::move(prefix)) {}
-    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw FeParametersError(m_origin + ": " + m_prefix + (field.empty() ? "" : ".") + field +
-                                ": " + what);
-    }
-    const Json& object(const Json& j, const std::string& field) const {
-        if (!j.is_object())
-            fail(field, "expected an object");
-        return j;
-    }
-    void allowKeys(const Json& j, const std::string& field,
-                   std::initializer_list<const char*> keys) const {
-        for (auto it = j.begin(); it != j.end(); ++it) {
-            bool known = false;
-            for (const char* k : keys)
-                known = known || it.key() == k;
-            if (!known)
-                fail((field.empty() ? "" : field + ".") + it.key(), "unknown key");
-        }
-    }
-    const Json& member(const Json& j, const char* key, const std::string& field) const {
-        if (!j.contains(key))
-            fail((field.empty() ? "" : field + ".") + key, "missing");
-        return j[key];
-    }
-    double number(const Json& j, const std::string& field) const {
-        if (!j.is_number())
-            fail(field, "expected a number");
-        const double v = j.get<double>();
-        if (!std::isfinite(v))
-            fail(field, "not a finite number");
-        return v;
-    }
+[[noreturn]] void raise(const std::string& message) {
+    throw FeParametersError(message);
+}
 
-private:
-    std::string m_origin, m_prefix;
-};
+/// A member that must be there ("missing").
+const Json& required(const DocumentReader& r, const Json& j, const char* key,
+                     const std::string& field) {
+    if (!j.contains(key))
+        r.fail(DocumentReader::join(field, key), "missing");
+    return j[key];
+}
 
 } // namespace
 
@@ -162,7 +135,7 @@ std::vector<std::string> SpineFeParameters::changedSources(const std::filesystem
     return changed;
 }
 
-std::string feParametersToJson(const SpineFeParameters& p) {
+nlohmann::ordered_json feParametersJson(const SpineFeParameters& p) {
     OJson j;
     OJson files = OJson::array();
     for (const FeDataSource& s : p.sources)
@@ -189,75 +162,68 @@ std::string feParametersToJson(const SpineFeParameters& p) {
     for (const auto& [key, member] : kConstantKeys)
         j[key] = p.*member;
     j["elements_per_disc"] = p.elementsPerDisc;
-    return j.dump();
+    return j;
 }
 
-SpineFeParameters feParametersFromJson(const std::string& objectText, const std::string& origin,
-                                       const std::string& fieldPrefix) {
-    const Reader r(origin, fieldPrefix);
-    Json j;
-    try {
-        j = Json::parse(objectText);
-    } catch (const Json::parse_error& e) {
-        r.fail("", std::string("not valid JSON: ") + e.what());
-    }
-    r.object(j, "");
+SpineFeParameters feParametersFromDocument(const nlohmann::json& j, const std::string& origin,
+                                           const std::string& fieldPrefix) {
+    const DocumentReader r(origin, fieldPrefix, raise);
     r.allowKeys(j, "",
                 {"sources", "discs", "ligaments", "disc_density_kg_m3", "disc_poisson_ratio",
                  "disc_shear_coefficient", "sacropelvic_E_Pa", "sacropelvic_radius_m",
                  "ligament_toe_strain", "elements_per_disc"});
     SpineFeParameters p;
-    const Json& files = r.member(j, "sources", "");
+    const Json& files = required(r, j, "sources", "");
     if (!files.is_array())
         r.fail("sources", "expected an array");
     for (std::size_t i = 0; i < files.size(); ++i) {
-        const std::string f = "sources[" + std::to_string(i) + "]";
+        const std::string f = DocumentReader::item("sources", i);
         const Json& o = r.object(files[i], f);
         r.allowKeys(o, f, {"file", "bytes", "content_fnv1a64"});
         FeDataSource s;
-        const Json& name = r.member(o, "file", f);
+        const Json& name = required(r, o, "file", f);
         if (!name.is_string() || name.get<std::string>().empty())
             r.fail(f + ".file", "expected a file name");
         s.file = name.get<std::string>();
-        const Json& bytes = r.member(o, "bytes", f);
+        const Json& bytes = required(r, o, "bytes", f);
         if (!bytes.is_number_unsigned())
             r.fail(f + ".bytes", "expected the file's size in bytes");
         s.fingerprint.bytes = bytes.get<std::uint64_t>();
-        const Json& hash = r.member(o, "content_fnv1a64", f);
+        const Json& hash = required(r, o, "content_fnv1a64", f);
         const auto h = hash.is_string() ? hashFromHex(hash.get<std::string>()) : std::nullopt;
         if (!h)
             r.fail(f + ".content_fnv1a64", "expected 16 lower-case hexadecimal digits");
         s.fingerprint.hash = *h;
         p.sources.push_back(s);
     }
-    const Json& discs = r.object(r.member(j, "discs", ""), "discs");
+    const Json& discs = r.object(required(r, j, "discs", ""), "discs");
     for (auto it = discs.begin(); it != discs.end(); ++it) {
         const std::string f = "discs." + it.key();
         const Json& o = r.object(*it, f);
         r.allowKeys(o, f, {kDiscKeys[0].first, kDiscKeys[1].first, kDiscKeys[2].first});
         DiscStiffness d;
         for (const auto& [key, member] : kDiscKeys) {
-            d.*member = r.number(r.member(o, key, f), f + "." + key);
+            d.*member = r.number(required(r, o, key, f), f + "." + key);
             if (!(d.*member > 0))
                 r.fail(f + "." + key, "must be > 0");
         }
         p.discs[it.key()] = d;
     }
-    const Json& ligaments = r.object(r.member(j, "ligaments", ""), "ligaments");
+    const Json& ligaments = r.object(required(r, j, "ligaments", ""), "ligaments");
     for (auto it = ligaments.begin(); it != ligaments.end(); ++it) {
         const std::string f = "ligaments." + it.key();
         const Json& o = r.object(*it, f);
         r.allowKeys(o, f, {kLigamentKeys[0].first, kLigamentKeys[1].first, kLigamentKeys[2].first});
         LigamentStiffness l;
         for (const auto& [key, member] : kLigamentKeys) {
-            l.*member = r.number(r.member(o, key, f), f + "." + key);
+            l.*member = r.number(required(r, o, key, f), f + "." + key);
             if (l.*member < 0)
                 r.fail(f + "." + key, "must be >= 0");
         }
         p.ligaments[it.key()] = l;
     }
     for (const auto& [key, member] : kConstantKeys) {
-        p.*member = r.number(r.member(j, key, ""), key);
+        p.*member = r.number(required(r, j, key, ""), key);
         if (!(p.*member > 0) && std::string(key) != "ligament_toe_strain")
             r.fail(key, "must be > 0");
         if (p.*member < 0)
@@ -265,7 +231,7 @@ SpineFeParameters feParametersFromJson(const std::string& objectText, const std:
     }
     if (!(p.discPoisson < 0.5))
         r.fail("disc_poisson_ratio", "must be < 0.5");
-    const Json& n = r.member(j, "elements_per_disc", "");
+    const Json& n = required(r, j, "elements_per_disc", "");
     if (!n.is_number_integer() || n.get<long long>() < 1 || n.get<long long>() > 1000)
         r.fail("elements_per_disc", "expected a whole number from 1 to 1000");
     p.elementsPerDisc = n.get<int>();

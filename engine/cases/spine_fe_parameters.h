@@ -5,7 +5,9 @@
 // result is reproducible from the project alone.
 #pragma once
 
-#include "engine/anatomy/file_fingerprint.h"
+#include "engine/document/file_fingerprint.h"
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <map>
@@ -68,12 +70,12 @@ struct SpineFeParameters {
     std::vector<std::string> changedSources(const std::filesystem::path& dir) const;
 };
 
-/// The parameter set as JSON text (an object; SI values in keys that name their unit, written so
-/// that they read back bit for bit; docs/project.md, "fe_parameters").
-std::string feParametersToJson(const SpineFeParameters& p);
-/// Reads feParametersToJson's object. Messages read "<origin>: <fieldPrefix>.<field>: ...".
+/// The parameter set as JSON (an object; SI values in keys that name their unit, read back bit
+/// for bit; docs/project.md, "fe_parameters").
+nlohmann::ordered_json feParametersJson(const SpineFeParameters& p);
+/// Reads feParametersJson's object. Messages read "<origin>: <fieldPrefix><field>: ...".
 /// Throws FeParametersError.
-SpineFeParameters feParametersFromJson(const std::string& objectText, const std::string& origin,
-                                       const std::string& fieldPrefix);
+SpineFeParameters feParametersFromDocument(const nlohmann::json& j, const std::string& origin,
+                                           const std::string& fieldPrefix);
 
 } // namespace spine::engine

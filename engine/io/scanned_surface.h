@@ -4,7 +4,7 @@
 // registered, or says why it cannot.
 #pragma once
 
-#include "engine/anatomy/file_fingerprint.h"
+#include "engine/document/file_fingerprint.h"
 #include "engine/anatomy/spine_anatomy.h"
 #include "engine/geometry/spine_meshes.h"
 #include "engine/geometry/tri_mesh.h"

@@ -1,4 +1,4 @@
-#include "engine/anatomy/file_fingerprint.h"
+#include "engine/document/file_fingerprint.h"
 
 #include <array>
 #include <cstdio>

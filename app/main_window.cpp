@@ -694,7 +694,11 @@ QString MainWindow::helpText() {
         "colour by displacement), tables of the vertebrae's translations and rotations, disc "
         "forces and moments and the reactions, and plots of translation versus force and of "
         "the disc axial force per level; tables export as CSV, plots as PNG or SVG. From a "
-        "terminal: <tt>spinelab-cli run PROJECT --case NAME</tt>.</p>");
+        "terminal: <tt>spinelab-cli run PROJECT --case NAME</tt>.</p>"
+        "<p>Analysis ▸ Material Parameters shows the disc and ligament stiffnesses and the "
+        "model constants every solve of the project uses. They are saved with the project (with "
+        "the data files they were read from), so its results can be reproduced; Use the Data "
+        "Files' Values takes the current data files' values instead (one undoable change).</p>");
 }
 
 void MainWindow::showHelp() {

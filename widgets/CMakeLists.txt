@@ -1,5 +1,9 @@
 # widgets/: Qt6 + VTK views and panels. Reads engine types; never starts threads or touches devices.
+find_package(Qt6 REQUIRED COMPONENTS Charts Svg)
 add_library(spine_widgets STATIC
+    case_editor.h
+    case_panel.cpp
+    case_panel.h
     clinical_measures_view.cpp
     clinical_measures_view.h
     coronal_curve_dialog.cpp
@@ -18,6 +22,18 @@ add_library(spine_widgets STATIC
     patient_panel.h
     properties_panel.cpp
     properties_panel.h
+    radiograph_image_view.cpp
+    radiograph_image_view.h
+    radiograph_panel.cpp
+    radiograph_panel.h
+    results_panel.cpp
+    results_panel.h
+    results_poses.cpp
+    results_poses.h
+    results_table_model.cpp
+    results_table_model.h
+    scan_import_dialog.cpp
+    scan_import_dialog.h
     spine_view.cpp
     spec_editor.h
     spine_view.h
@@ -38,13 +54,10 @@ add_library(spine_widgets STATIC
     vtk_view_widget.h
 )
 add_library(spine::widgets ALIAS spine_widgets)
-# Panel groups list their sources in their own fragment: target_sources(spine_widgets PRIVATE ...).
-foreach(_part cases results radiographs)
-    include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
-endforeach()
 target_include_directories(spine_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(spine_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(spine_widgets
-    PUBLIC spine::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL ${VTK_LIBRARIES})
+    PUBLIC spine::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL Qt6::Charts Qt6::Svg
+           ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS spine_widgets MODULES ${VTK_LIBRARIES})
 spinelab_target_defaults(spine_widgets)

@@ -25,10 +25,66 @@ function(spinelab_add_gui_tests target group timeout)
             RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
     endforeach()
 endfunction()
-# Each tool group adds its own test executable in a fragment (same pattern as below).
-foreach(_part cases results radiographs scanned)
-    include(${CMAKE_CURRENT_LIST_DIR}/${_part}.cmake OPTIONAL)
-endforeach()
+# Load cases, projects, solving, autosave and recovery.
+add_executable(spinelab_cases_tests test_cases_gui.cpp)
+set_target_properties(spinelab_cases_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(spinelab_cases_tests PRIVATE spinelab_gui_test_window)
+spinelab_target_defaults(spinelab_cases_tests)
+spinelab_add_gui_tests(spinelab_cases_tests cases 300
+    shippedCasesAndPresets underConstrainedCaseIsExplainedNotSolved buildSolveUndoSaveReopen
+    solveCanBeCancelled olderSpineFileIsConverted brokenFilesRefusedAndUntouched
+    autosaveAndRecovery draggingAForceIsOneUndoStep snapshotsRestoreTheSpine
+    pickedSurfacePointSetsTheForcePoint sideBendingIsSavedWithTheProject
+    materialParametersBelongToTheProject)
+
+# Results view and panel: deformed spine, ghost, colour by displacement, constraint and
+# load glyphs with arrow dragging, results tables, plots and their export. Under Xvfb.
+find_package(Qt6 REQUIRED COMPONENTS Svg)
+add_executable(spinelab_results_tests test_results_gui.cpp)
+set_target_properties(spinelab_results_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(spinelab_results_tests PRIVATE spine::widgets Qt6::Test Qt6::Svg)
+target_compile_definitions(spinelab_results_tests PRIVATE
+    SPINELAB_CASES_DIR="${PROJECT_SOURCE_DIR}/resources/cases"
+    SPINELAB_SCREENS_DIR="${PROJECT_BINARY_DIR}/screens")
+spinelab_target_defaults(spinelab_results_tests)
+spinelab_add_gui_tests(spinelab_results_tests results 240
+    deformedPosesPureTranslationAndRotation magnifiedPoseScalesMotion
+    tablesEqualEngineResults solveFailureShowsEngineMessage translationPlotOnePointPerFrame
+    discForcePlotAtCurrentFrame csvExportReadsBackAndRefusesOverwrite plotExportPngAndSvg
+    displayOptionsSignal overlaysOffByDefault deformedViewMovesLevelsAndGhost
+    colourByDisplacementAndScalarBar constraintAndLoadGlyphs loadArrowDragEmitsVector
+    loadArrowClickEmitsPicked screenshots)
+
+# Radiograph panel and scanned-vertebra import: synthetic radiographs of a known spine
+# are drawn with OpenCV (tests/engine/io_radiograph/synthetic_radiograph.cpp) and clicked through.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_executable(spinelab_radiograph_tests
+    test_radiograph_gui.cpp
+    ${PROJECT_SOURCE_DIR}/tests/engine/io_radiograph/synthetic_radiograph.cpp
+)
+set_target_properties(spinelab_radiograph_tests PROPERTIES AUTOMOC ON)
+target_include_directories(spinelab_radiograph_tests PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/engine/io_radiograph)
+target_include_directories(spinelab_radiograph_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(spinelab_radiograph_tests PRIVATE spinelab_gui_test_window ${OpenCV_LIBS})
+spinelab_target_defaults(spinelab_radiograph_tests)
+spinelab_add_gui_tests(spinelab_radiograph_tests radiographs 240
+    toolsAddMenuActionsAndDock markedRadiographsGiveKnownCobbAndFit
+    badInputsAreRefusedAndNothingIsLost studySavesAndReloadsWithMarks
+    scannedVertebraImportAppliesOneUndoableEdit scanImportRefusesBadFiles
+    patientPanelShowsNormalRangesAndBending)
+
+# A scanned vertebra drawn in place of its template mesh, saved with the project.
+add_executable(spinelab_scanned_surface_tests test_scanned_surface_gui.cpp)
+set_target_properties(spinelab_scanned_surface_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(spinelab_scanned_surface_tests PRIVATE spinelab_gui_test_window)
+spinelab_target_defaults(spinelab_scanned_surface_tests)
+spinelab_add_gui_tests(spinelab_scanned_surface_tests scanned 240
+    scanIsDrawnInPlaceOfTheTemplateAsOneUndoableEdit
+    scanIsSavedAndDrawnAgainWhenTheProjectOpens
+    useTemplateSurfaceIsOneUndoableStep
+    movedOrChangedScanFileIsReportedAndTheReferenceKept
+    exportSurfacesWritesTheScanAndAsksBeforeReplacing)
 
 add_executable(spinelab_gui_tests
     image_compare.cpp

@@ -13,7 +13,7 @@ cmake_minimum_required(VERSION 3.25)
 # bottom first.
 set(allowed_engine/document engine/document)
 set(allowed_engine/anatomy engine/document engine/anatomy)
-set(allowed_engine/fe engine/document engine/fe)
+set(allowed_engine/fe engine/fe) # the FE core: Eigen alone
 set(allowed_engine/geometry engine/document engine/anatomy engine/geometry)
 set(allowed_engine/cases engine/document engine/anatomy engine/fe engine/cases)
 set(allowed_engine/io engine/document engine/anatomy engine/geometry engine/io)

@@ -1,5 +1,7 @@
 #include "widgets/coronal_curve_dialog.h"
 
+#include "engine/anatomy/anatomy_rules.h"
+
 #include "widgets/units.h"
 
 #include <QComboBox>
@@ -39,8 +41,10 @@ CoronalCurveDialog::CoronalCurveDialog(const std::vector<std::string>& levels, Q
         spin->setSuffix(suffix);
         return spin;
     };
-    m_cobb = makeAngle("cobbSpin", 5.0, 120.0, 30.0, tr(" °"));
-    m_rotation = makeAngle("rotationSpin", 0.0, 60.0, 10.0, tr(" °"));
+    // Up to what the engine builds (engine/anatomy/anatomy_rules.h); a curve of less than 5° is
+    // not a scoliosis.
+    m_cobb = makeAngle("cobbSpin", 5.0, engine::kMaxCurveCobbDeg, 30.0, tr(" °"));
+    m_rotation = makeAngle("rotationSpin", 0.0, engine::kMaxApicalRotationDeg, 10.0, tr(" °"));
     m_wedge = makeAngle("wedgeSpin", 0.0, 90.0, 0.0, tr(" %"));
     m_convexity = new QComboBox(this);
     m_convexity->setObjectName(QStringLiteral("convexityCombo"));

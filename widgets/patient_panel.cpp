@@ -264,8 +264,20 @@ PatientPanel::PatientPanel(SpecEditor* editor, QWidget* parent)
         const auto f = static_cast<SagittalField>(i);
         auto* spin = new QDoubleSpinBox(sagittal);
         spin->setObjectName(QStringLiteral("sagittalSpin%1").arg(i));
-        spin->setRange(f == SagittalField::PelvicTilt ? -30.0 : -20.0,
-                       f == SagittalField::PelvicTilt ? 60.0 : 120.0);
+        // Within what the engine builds (engine/anatomy/anatomy_rules.h).
+        switch (f) {
+        case SagittalField::CervicalLordosis:
+            spin->setRange(-engine::kMaxCervicalLordosisDeg, engine::kMaxCervicalLordosisDeg);
+            break;
+        case SagittalField::PelvicIncidence:
+            spin->setRange(engine::kMinPelvicIncidenceDeg, engine::kMaxPelvicIncidenceDeg);
+            break;
+        case SagittalField::PelvicTilt:
+            spin->setRange(-30.0, 60.0);
+            break;
+        default:
+            spin->setRange(-engine::kMaxThoracolumbarCurveDeg, engine::kMaxThoracolumbarCurveDeg);
+        }
         spin->setDecimals(1);
         spin->setSuffix(tr(" °"));
         spin->setKeyboardTracking(false); // one edit per Enter / arrow step, not per keystroke

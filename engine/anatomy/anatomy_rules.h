@@ -20,6 +20,16 @@ inline constexpr double kMaxSubjectHeight = 2.5; ///< m
 inline constexpr double kMinSubjectMass = 10;    ///< kg
 inline constexpr double kMaxSubjectMass = 300;   ///< kg
 
+/// The curves a spine can be built with (degrees; bounds included): spine_builder refuses
+/// anything outside, and the workstation's Patient panel and curve dialog offer only these.
+inline constexpr double kMaxCurveCobbDeg = 100;          ///< a coronal curve's Cobb angle, > 0
+inline constexpr double kMaxApicalRotationDeg = 45;      ///< a curve's apical rotation, >= 0
+inline constexpr double kMaxCervicalLordosisDeg = 80;    ///< |cervical lordosis C2-C7|
+inline constexpr double kMaxThoracolumbarCurveDeg = 120; ///< |thoracic kyphosis|, |lumbar lordosis|
+inline constexpr double kMinPelvicIncidenceDeg = 20;
+inline constexpr double kMaxPelvicIncidenceDeg = 90;
+inline constexpr double kMaxSacralSlopeDeg = 70; ///< pelvic incidence minus pelvic tilt, > 0
+
 /// What is wrong with a subject's height (m) or mass (kg), in English ("2.6 m must lie between
 /// 0.5 and 2.5 m"), or nothing.
 std::optional<std::string> subjectHeightProblem(double metres);

@@ -1,5 +1,7 @@
 #include "engine/anatomy/spine_builder.h"
 
+#include "engine/anatomy/anatomy_rules.h"
+
 #include "engine/anatomy/measures.h"
 #include "engine/document/units.h"
 
@@ -259,9 +261,9 @@ void validateCurves(const SpineSpec& spec) {
                 label + ": end vertebrae and apex must be levels C2..L5");
         require(u < a && a < l,
                 label + ": the apex " + c.apex + " must lie between the end vertebrae");
-        require(c.cobb > 0 && c.cobb < 100 * kRadPerDeg,
-                label + ": the Cobb angle must lie between 0 and 100 degrees");
-        require(c.apicalRotation >= 0 && c.apicalRotation < 45 * kRadPerDeg,
+        require(c.cobb > 0 && c.cobb <= kMaxCurveCobbDeg * kRadPerDeg,
+                label + ": the Cobb angle must be more than 0 and at most 100 degrees");
+        require(c.apicalRotation >= 0 && c.apicalRotation <= kMaxApicalRotationDeg * kRadPerDeg,
                 label + ": apical rotation must lie between 0 and 45 degrees");
         require(c.bodyWedgeShare >= 0 && c.bodyWedgeShare < 1,
                 label + ": the body wedging share must lie in [0, 1)");
@@ -416,13 +418,15 @@ SpineAnatomy buildSpine(const SpineSpec& spec) {
         require(spec.levels[i].mass > 0, spec.levels[i].name + ": mass must be positive");
     }
     const SagittalProfile& sag = spec.sagittal;
-    require(sag.pelvicIncidence > 20 * kRadPerDeg && sag.pelvicIncidence < 90 * kRadPerDeg,
+    require(sag.pelvicIncidence >= kMinPelvicIncidenceDeg * kRadPerDeg &&
+                sag.pelvicIncidence <= kMaxPelvicIncidenceDeg * kRadPerDeg,
             "pelvic incidence must lie between 20 and 90 degrees");
-    require(sag.sacralSlope() > 0 && sag.sacralSlope() < 70 * kRadPerDeg,
-            "sacral slope (pelvic incidence minus pelvic tilt) must lie between 0 and 70 degrees");
-    require(std::abs(sag.cervicalLordosis) < 80 * kRadPerDeg &&
-                std::abs(sag.thoracicKyphosis) < 120 * kRadPerDeg &&
-                std::abs(sag.lumbarLordosis) < 120 * kRadPerDeg,
+    require(sag.sacralSlope() > 0 && sag.sacralSlope() <= kMaxSacralSlopeDeg * kRadPerDeg,
+            "sacral slope (pelvic incidence minus pelvic tilt) must be more than 0 and at most 70 "
+            "degrees");
+    require(std::abs(sag.cervicalLordosis) <= kMaxCervicalLordosisDeg * kRadPerDeg &&
+                std::abs(sag.thoracicKyphosis) <= kMaxThoracolumbarCurveDeg * kRadPerDeg &&
+                std::abs(sag.lumbarLordosis) <= kMaxThoracolumbarCurveDeg * kRadPerDeg,
             "sagittal curves must lie within +/-80 (cervical) and +/-120 (thoracic, lumbar) "
             "degrees");
     {

@@ -3,6 +3,7 @@
 // +/-5 deg), impossible values, and the spine file reader applying the same subject rule.
 #include "engine/anatomy/anatomy_rules.h"
 #include "engine/anatomy/spec_json.h"
+#include "engine/anatomy/spine_builder.h"
 #include "engine/anatomy/subject_scaling.h"
 #include "engine/anatomy/template_data.h"
 
@@ -112,6 +113,49 @@ TEST(AnatomyRules, CanalWiderThanTheTransverseSpanIsImpossible) {
     for (const auto& x : checkDimensions(spec))
         canal += x.rule == DimensionRule::CanalNotNarrowerThanSpan ? 1 : 0;
     EXPECT_EQ(canal, 1);
+}
+
+TEST(AnatomyRules, CurveAndSagittalLimitsIncludeTheirBounds) {
+    const double deg = std::numbers::pi / 180.0;
+    // The message buildSpine refuses `spec` with ("" if it builds).
+    auto refusal = [](const SpineSpec& spec) -> std::string {
+        try {
+            buildSpine(spec);
+            return {};
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+    };
+    SpineSpec spec = defaultSpineSpec();
+    CoronalCurve c;
+    c.upperEnd = "T5";
+    c.apex = "T8";
+    c.lowerEnd = "T11";
+    c.cobb = kMaxCurveCobbDeg * deg;
+    spec.coronalCurves = {c};
+    // On the bound the Cobb rule holds (such a curve may still be refused by the discs' rules).
+    EXPECT_EQ(refusal(spec).find("Cobb angle must"), std::string::npos) << refusal(spec);
+    spec.coronalCurves[0].cobb = std::nextafter(kMaxCurveCobbDeg * deg, 10.0);
+    EXPECT_NE(refusal(spec).find("Cobb angle must be more than 0 and at most 100"),
+              std::string::npos)
+        << refusal(spec);
+    spec.coronalCurves[0].cobb = 0;
+    EXPECT_NE(refusal(spec).find("Cobb angle must"), std::string::npos);
+    spec.coronalCurves[0].cobb = 30 * deg;
+    spec.coronalCurves[0].apicalRotation = kMaxApicalRotationDeg * deg;
+    EXPECT_EQ(refusal(spec), ""); // a 30 deg curve with the largest apical rotation builds
+    spec.coronalCurves[0].apicalRotation = std::nextafter(kMaxApicalRotationDeg * deg, 10.0);
+    EXPECT_NE(refusal(spec).find("apical rotation must"), std::string::npos);
+
+    SpineSpec sagittal = defaultSpineSpec();
+    sagittal.sagittal.cervicalLordosis = -kMaxCervicalLordosisDeg * deg;
+    EXPECT_EQ(refusal(sagittal).find("sagittal curves must"), std::string::npos)
+        << refusal(sagittal);
+    sagittal.sagittal.thoracicKyphosis = std::nextafter(kMaxThoracolumbarCurveDeg * deg, 10.0);
+    EXPECT_NE(refusal(sagittal).find("sagittal curves must"), std::string::npos);
+    sagittal = defaultSpineSpec();
+    sagittal.sagittal.pelvicIncidence = std::nextafter(kMinPelvicIncidenceDeg * deg, 0.0);
+    EXPECT_NE(refusal(sagittal).find("pelvic incidence must"), std::string::npos);
 }
 
 } // namespace

@@ -12,6 +12,8 @@
 #include "engine/fe/fe_static_solver.h"
 #include "engine/fe/fe_workspace.h"
 
+#include "spine_test_models.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,20 +22,6 @@
 
 namespace spine::engine {
 namespace {
-
-// The default spine, pelvis fixed, 40 N posterior->anterior on T1.
-SpineFeModel spine(int elementsPerDisc) {
-    SpineFeOptions opt;
-    opt.elementsPerDisc = elementsPerDisc;
-    SpineFeModel m =
-        buildSpineFeModel(buildSpine(defaultSpineSpec()), SpineFeParameters::loadDefault(), opt);
-    m.fixPelvis();
-    FeForceSpec f;
-    f.at.node = m.nodeOf("T1");
-    f.force = Eigen::Vector3d(40.0, 0, 0);
-    m.spec.forces.push_back(f);
-    return m;
-}
 
 // The nodes of the assembled lane groups' pivots whose node blocks are unused.
 std::vector<int> bareLaneNodes(const FeModel& model) {
@@ -80,7 +68,7 @@ class SpineGrab : public ::testing::TestWithParam<int> {};
 
 TEST_P(SpineGrab, LoadAttachedToABareDiscNodeIsTheDeclaredLoad) {
     const int elementsPerDisc = GetParam();
-    const SpineFeModel base = spine(elementsPerDisc);
+    const SpineFeModel base = spineWithT1Force(elementsPerDisc);
     const int t1 = base.nodeOf("T1");
     // The grab model: a spring slot and a second force slot, both idle at T1.
     FeModelSpec grabSpec = base.spec;

@@ -6,7 +6,9 @@
 #include "engine/fe/fe_configuration.h"
 #include "engine/fe/fe_model.h"
 
+#include "spine_test_models.h"
 #include <Eigen/LU>
+
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -15,21 +17,6 @@
 
 namespace spine::engine {
 namespace {
-
-// The default spine, pelvis fixed, with the chapter's 40 N posterior->anterior force on T1.
-SpineFeModel spineWithT1Force(int elementsPerDisc, bool follower) {
-    SpineFeOptions opt;
-    opt.elementsPerDisc = elementsPerDisc;
-    SpineFeModel m =
-        buildSpineFeModel(buildSpine(defaultSpineSpec()), SpineFeParameters::loadDefault(), opt);
-    m.fixPelvis();
-    FeForceSpec f;
-    f.at.node = m.nodeOf("T1");
-    f.force = Eigen::Vector3d(40.0, 0, 0);
-    f.follower = follower;
-    m.spec.forces.push_back(f);
-    return m;
-}
 
 // The chapter discretisation (28 beams per disc): the factorised tangent solves the linear system
 // and the Newton linearisation error is quadratic in the step (consistent tangent).

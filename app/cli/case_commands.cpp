@@ -10,12 +10,9 @@
 #include <sstream>
 
 namespace spine::app::cli {
-namespace {
 
 using Eigen::Vector3d;
 using namespace spine::engine;
-
-} // namespace
 
 void printCaseSummary(const SpineCase& c, const CaseOutcome& o, std::ostream& out) {
     out << "Case " << (c.name.empty() ? c.origin : c.name) << ": " << caseAnalysisName(c.analysis)

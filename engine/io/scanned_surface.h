@@ -4,8 +4,8 @@
 // registered, or says why it cannot.
 #pragma once
 
-#include "engine/document/file_fingerprint.h"
 #include "engine/anatomy/spine_anatomy.h"
+#include "engine/document/file_fingerprint.h"
 #include "engine/geometry/spine_meshes.h"
 #include "engine/geometry/tri_mesh.h"
 #include "engine/io/icp.h"
